@@ -5,6 +5,8 @@
     python3 course.py test       # set up (once) and run the whole test suite
     python3 course.py refresh    # re-execute every notebook in place (after changing rotlib)
     python3 course.py bench      # the benchmark against scipy and numpy-quaternion
+    python3 course.py build      # the editions: student workbook, course website, instructor's
+    python3 course.py release    # commit the student workbook to the branch `student` (no push)
     python3 course.py export     # every notebook as an offline slide deck and page (build/export)
     python3 course.py hub-link   # the nbgitpuller link that hands the course out on a JupyterHub
 
@@ -31,10 +33,11 @@ VENV = Path(os.environ.get("ROTLIB_VENV", ROOT / ".venv"))
 NOTEBOOKS = ROOT / "notebooks"
 EXTRAS = {
     "lab": "course",
-    "test": "course,test",
+    "test": "course,site,test",
     "refresh": "course,test",
     "bench": "bench",
     "export": "course",
+    "build": "course,site",
 }
 EXPORT_DIR = ROOT / "build" / "export"
 PYTHON_MIN = (3, 11)
@@ -45,6 +48,7 @@ MODULES = {
     "course": ["jupyterlab", "jupyterlab_rise", "ipywidgets", "ipykernel"],
     "test": ["pytest", "nbval", "hypothesis", "scipy", "ruff", "nbclient"],
     "bench": ["scipy", "quaternion"],
+    "site": ["sphinx", "myst_nb", "sphinx_book_theme"],
 }
 use_active_env = False  # set by --here
 
@@ -326,14 +330,32 @@ def cmd_export(args: argparse.Namespace) -> int:
     return run([py, tool, "--out", out.resolve(), *targets], cwd=ROOT)
 
 
-def cmd_hub_link(args: argparse.Namespace) -> int:
-    """No set-up needed: tools/hub_link.py uses the standard library only."""
+def _tool(name: str):
+    """A module of tools/, loaded from its file (for the tools that need the standard library
+    only, and so no set-up)."""
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location("hub_link", ROOT / "tools" / "hub_link.py")
+    sys.path.insert(0, str(ROOT / "tools"))  # the tools import each other
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return module.main(args.extra)
+    return module
+
+
+def cmd_hub_link(args: argparse.Namespace) -> int:
+    """No set-up needed: tools/hub_link.py uses the standard library only."""
+    return _tool("hub_link").main(args.extra)
+
+
+def cmd_release(args: argparse.Namespace) -> int:
+    """No set-up needed: the student edition and git are all it takes."""
+    return _tool("release").main(args.extra)
+
+
+def cmd_build(args: argparse.Namespace) -> int:
+    py = setup(EXTRAS["build"])
+    # no cwd: --out is relative to where the user stands
+    return run([py, ROOT / "tools" / "editions.py", *args.extra])
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -388,6 +410,16 @@ def parser() -> argparse.ArgumentParser:
     export.add_argument("notebooks", nargs="*", metavar="NOTEBOOK", help="paths of .ipynb files")
     export.add_argument("--out", metavar="DIR", help="output folder (default: build/export)")
     sub.add_parser(
+        "build",
+        help="build the editions: student workbook, course website, instructor's edition",
+        add_help=False,  # tools/editions.py has its own --help, with prog "course.py build"
+    )
+    sub.add_parser(
+        "release",
+        help="commit the student edition to a branch of this repository (never pushes)",
+        add_help=False,  # tools/release.py has its own --help, with prog "course.py release"
+    )
+    sub.add_parser(
         "hub-link",
         help="print the nbgitpuller link that hands the course out on a JupyterHub",
         add_help=False,  # tools/hub_link.py has its own --help, with prog "course.py hub-link"
@@ -408,12 +440,16 @@ COMMANDS = {
     "bench": cmd_bench,
     "export": cmd_export,
     "hub-link": cmd_hub_link,
+    "build": cmd_build,
+    "release": cmd_release,
 }
 PASS_THROUGH = {
     "lab",
     "test",
     "bench",
     "hub-link",
+    "build",
+    "release",
 }  # extra arguments go on to jupyter / pytest / bench.py
 
 

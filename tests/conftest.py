@@ -11,6 +11,7 @@ seeded fixtures and the deterministic hypothesis profile.
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -46,3 +47,17 @@ def sp_edges() -> Rotation:
 def sp_all(sp_random, sp_edges) -> Rotation:
     """The random rotations followed by the edge cases."""
     return Rotation.concatenate([sp_random, sp_edges])
+
+
+# --- the editions (tools/editions.py), built once for every test that reads them ----------------
+
+
+@pytest.fixture(scope="session")
+def editions(tmp_path_factory) -> dict[str, Path]:
+    """One full `course.py build` (student, site, instructor) into a temporary folder, with a
+    repository and a hub given (so that the site has its launch links): {edition: folder}.
+    ROTLIB_EDITIONS=student,instructor builds only those (for a quick local run)."""
+    import _editions
+
+    only = tuple(os.environ.get("ROTLIB_EDITIONS", ",".join(_editions.ed.EDITIONS)).split(","))
+    return _editions.build(tmp_path_factory.mktemp("editions"), only)

@@ -82,12 +82,16 @@ class ExportError(Exception):
     pass
 
 
-def npm_tarballs(cache: Path = NPM_CACHE) -> dict[str, Path]:
-    """The npm tarballs of reveal.js, require.js and jQuery: from the cache, else `npm pack`."""
+def npm_tarballs(
+    cache: Path = NPM_CACHE, packages: dict[str, str] | None = None
+) -> dict[str, Path]:
+    """The npm tarballs of ``packages`` ({name: version}; default ``NPM_PACKAGES``: reveal.js,
+    require.js and jQuery): from the cache, else `npm pack`."""
+    packages = NPM_PACKAGES if packages is None else packages
     cache.mkdir(parents=True, exist_ok=True)
     found: dict[str, Path] = {}
     missing = []
-    for name, version in NPM_PACKAGES.items():
+    for name, version in packages.items():
         hits = sorted(cache.glob(f"{name}-{version}*.tgz"))
         if hits:
             found[name] = hits[-1]
@@ -109,10 +113,10 @@ def npm_tarballs(cache: Path = NPM_CACHE) -> dict[str, Path]:
         )
         if proc.returncode != 0:
             raise ExportError(f"npm pack failed: {proc.stderr.strip()[-500:]}")
-        still = [n for n, v in NPM_PACKAGES.items() if not list(cache.glob(f"{n}-{v}*.tgz"))]
+        still = [n for n, v in packages.items() if not list(cache.glob(f"{n}-{v}*.tgz"))]
         if still:
             raise ExportError(f"npm pack did not write {', '.join(still)} into {cache}")
-        return npm_tarballs(cache)
+        return npm_tarballs(cache, packages)
     return found
 
 
@@ -200,23 +204,44 @@ def network_urls(text: str) -> list[str]:
     return [text[m.start() : m.end() + 60].split()[0] for m in NETWORK_URL.finditer(text)]
 
 
-def export(paths: list[Path], out: Path = OUT) -> list[Path]:
+def export(
+    paths: list[Path],
+    out: Path = OUT,
+    *,
+    pages: bool = True,
+    index: bool = True,
+    progress=print,
+) -> list[Path]:
+    """Write a deck (and, with ``pages``, a page) for each notebook, their assets and (with
+    ``index``) an index.html listing them; return the files written."""
     import nbformat
 
     out.mkdir(parents=True, exist_ok=True)
     copy_assets(out)
     slides, page = exporters()
+    kinds = [(slides, ".slides.html"), (page, ".html")] if pages else [(slides, ".slides.html")]
     written = []
     for path in paths:
         nb = nbformat.read(path, as_version=4)
         resources = {"metadata": {"name": path.stem, "path": str(path.parent)}}
-        for exporter, suffix in ((slides, ".slides.html"), (page, ".html")):
+        for exporter, suffix in kinds:
             body, _ = exporter.from_notebook_node(nb, resources=dict(resources))
             body = link_exports(body, {p.name for p in paths}, suffix)
             target = out / f"{path.stem}{suffix}"
             target.write_text(body, encoding="utf-8")
             written.append(target)
-        print(f"exported {path.name}: {path.stem}.slides.html, {path.stem}.html", flush=True)
+        names = ", ".join(f"{path.stem}{suffix}" for _, suffix in kinds)
+        progress(f"exported    {path.name}: {names}")
+    if index:
+        written.append(write_index(paths, out))
+    bad = {str(p): network_urls(p.read_text(encoding="utf-8")) for p in written}
+    bad = {k: v for k, v in bad.items() if v}
+    if bad:
+        raise ExportError(f"exported files still load from the network: {bad}")
+    return written
+
+
+def write_index(paths: list[Path], out: Path) -> Path:
     index = out / "index.html"
     rows = "\n".join(
         f'<li>{html.escape(p.stem)}: <a href="{p.stem}.slides.html">slides</a> · '
@@ -229,12 +254,7 @@ def export(paths: list[Path], out: Path = OUT) -> list[Path]:
         f"<h1>Rotations and quaternions</h1><ul>\n{rows}\n</ul></body></html>\n",
         encoding="utf-8",
     )
-    written.append(index)
-    bad = {str(p): network_urls(p.read_text(encoding="utf-8")) for p in written}
-    bad = {k: v for k, v in bad.items() if v}
-    if bad:
-        raise ExportError(f"exported files still load from the network: {bad}")
-    return written
+    return index
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -17,7 +17,7 @@ class CheckResult:
     """The verdict of a checker: truthy when correct, with a message either way.
 
     Displays as one line in a notebook (``✔ ...`` or ``✘ ...``); ``bool(result)`` is the verdict,
-    so a notebook can ``assert check(...)`` on the worked solution.
+    so a notebook can ``assert check(...)`` on its own solution.
     """
 
     correct: bool
