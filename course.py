@@ -353,6 +353,8 @@ def cmd_release(args: argparse.Namespace) -> int:
 
 
 def cmd_build(args: argparse.Namespace) -> int:
+    if {"-h", "--help"} & set(args.extra):  # the tool's own help, before any set-up
+        return _tool("editions").main(args.extra)
     py = setup(EXTRAS["build"])
     # no cwd: --out is relative to where the user stands
     return run([py, ROOT / "tools" / "editions.py", *args.extra])

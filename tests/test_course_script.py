@@ -413,3 +413,28 @@ def test_hub_link_of_a_bad_url_is_a_one_line_error(course, capsys):
     assert course.main(["hub-link", "ftp://hub.example.edu", "--repo", "https://x.org/a/b"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("course.py hub-link: ")
+
+
+def test_build_runs_the_editions_tool_with_its_arguments(course, monkeypatch, tmp_path):
+    monkeypatch.chdir(tmp_path)  # --out is relative to where the user stands: no cwd is forced
+    assert course.main(["build", "--only", "student", "--out", "out"]) == 0
+    (cmd,) = course.calls
+    assert Path(cmd[1]) == ROOT / "tools" / "editions.py" and Path(cmd[1]).is_file()
+    assert cmd[2:] == ["--only", "student", "--out", "out"]
+
+
+def test_build_help_is_the_editions_tools_own_and_installs_nothing(course, capsys):
+    with pytest.raises(SystemExit) as done:
+        course.main(["build", "--help"])
+    assert done.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: course.py build") and "--only" in out and "--repo" in out
+    assert course.calls == []
+
+
+def test_release_calls_the_release_tool_and_installs_nothing(course, monkeypatch):
+    seen = []
+    fake = type("Release", (), {"main": staticmethod(lambda argv: seen.append(argv) or 0)})
+    monkeypatch.setattr(course, "_tool", lambda name: fake if name == "release" else None)
+    assert course.main(["release", "--branch", "student-2027"]) == 0
+    assert seen == [["--branch", "student-2027"]] and course.calls == []

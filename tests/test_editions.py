@@ -266,3 +266,12 @@ def test_a_second_build_is_byte_identical(editions, tmp_path):
         assert first.keys() == second.keys(), edition
         differ = sorted(k for k in first if first[k] != second[k])
         assert not differ, f"{edition}: {len(differ)} files differ, e.g. {differ[:5]}"
+
+
+def test_the_readme_table_gives_each_notebooks_summary_and_minutes():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    start = readme.split("## Start here", 1)[1].split("\n## ", 1)[0]
+    for path in SOURCES:
+        info = ed.course_info(json.loads(path.read_text()), path.name)
+        (row,) = [line for line in start.splitlines() if f"(notebooks/{path.name})" in line]
+        assert row.endswith(f"| {info['summary']} | {info['minutes']} |"), row
