@@ -336,8 +336,11 @@ def _tool(name: str):
     import importlib.util
 
     sys.path.insert(0, str(ROOT / "tools"))  # the tools import each other
+    if name in sys.modules:
+        return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # before it runs: dataclasses look their module up there
     spec.loader.exec_module(module)
     return module
 

@@ -2,15 +2,18 @@
 
 A throw-away JupyterHub on 127.0.0.1 (tools/hub_test_config.py: DummyAuthenticator,
 SimpleLocalProcessSpawner with the students' homes under a temporary folder,
-configurable-http-proxy in front) and a bare git repository holding this checkout's committed
-HEAD, standing in for GitHub. The test, as a class would use the hub:
+configurable-http-proxy in front) and a bare git repository standing in for GitHub: the
+instructor's checkout (this checkout's files, tests/_git_course.py) runs ``course.py release``
+and pushes main and the branch ``student`` to it. The test, as a class would use the hub:
 
 1. creates five students through the hub's REST API and starts their servers (timed);
 2. each student logs in (DummyAuthenticator's form) and follows the link that
-   ``tools/hub_link.py`` builds: the hub sends them to their own server, nbgitpuller's page
-   there starts the clone (the page's script calls ``git-pull/api`` and streams its progress;
-   the test does the same) and then sends them on to ``urlpath``, the index notebook in
-   JupyterLab; the course must be in the student's home and ``urlpath`` must name that notebook;
+   ``tools/hub_link.py`` builds for the branch ``student``: the hub sends them to their own
+   server, nbgitpuller's page there starts the clone (the page's script calls ``git-pull/api``
+   and streams its progress; the test does the same) and then sends them on to ``urlpath``, the
+   index notebook in JupyterLab; the course must be in the student's home, ``urlpath`` must
+   name that notebook, and nothing the student received (every notebook's cells, every text
+   file in their home, their clone's git objects) may hold a worked solution or a speaker note;
 3. all five run the heaviest notebook at once, each on a kernel of their own server (started
    through the server's sessions API, driven over its kernel websocket, as JupyterLab does), and
    the outputs are compared with the stored ones the way strict nbval compares them (text
@@ -19,9 +22,10 @@ HEAD, standing in for GitHub. The test, as a class would use the hub:
 4. the memory (RSS from /proc) of each student's server and kernel after that notebook, and the
    kernel's CPU time for it, are measured;
 5. one student edits a notebook and saves it, the instructor commits a change to the same
-   notebook and a new file to the remote, the student follows the link again: the update
-   arrived and the student's edit is still there (nbgitpuller commits the student's changes and
-   merges the instructor's with ``-Xours``);
+   notebook and a new notebook (with a solution and a speaker note) to main, releases and
+   pushes the branch, the student follows the link again: the update arrived, the student's
+   edit is still there (nbgitpuller commits the student's changes and merges the instructor's
+   with ``-Xours``), and the new solution and note did not;
 6. the numbers go to benchmarks/hub_results.md (a report; nothing is asserted about time).
 
 Every process the test starts is stopped by its process id whatever happens: the hub's process
@@ -53,10 +57,12 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from urllib.parse import unquote, urlencode, urlsplit
 
+import _git_course
 import nbformat
 import pytest
 import requests  # a dependency of jupyterhub
 import websocket  # websocket-client, a dependency of jupyter_server
+from _git_course import git, leaks
 
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / "tools" / "hub_test_config.py"
@@ -72,6 +78,7 @@ INDEX = "notebooks/00_index.ipynb"
 # sizing numbers are the worst case of a class that works through the course in step
 HEAVIEST = "notebooks/04_axis_angle.ipynb"
 EDITED = "notebooks/01_rotation_matrix.ipynb"
+WEEK2 = "notebooks/10_week_2.ipynb"  # the instructor's update adds it
 
 HUB_START_S = 90  # hub up and answering
 SERVERS_START_S = 180  # all five single-user servers ready
@@ -205,6 +212,7 @@ class Hub:
         self.remote_url = f"file://{remote}"
         self.url = f"http://127.0.0.1:{port}/"
         self.headers = {"Authorization": f"token {token}"}
+        self.instructor, self.git_env = tmp / "instructor", _git_course.git_env(tmp / "git-home")
 
     def log_tail(self, lines: int = 60) -> str:
         text = (self.tmp / "hub.log").read_text(errors="replace").splitlines()
@@ -224,23 +232,29 @@ class Hub:
         return self.tmp / "homes" / name
 
 
-def make_remote(tmp: Path) -> Path:
-    """A bare repository with this checkout's committed HEAD as ``main`` (uncommitted changes
-    in the working tree are not part of it), standing in for the course's GitHub repository."""
-    remote = tmp / "git+server" / f"{COURSE}.git"
-    remote.parent.mkdir()
-    git = ["git", "-c", "init.defaultBranch=main"]
-    subprocess.run([*git, "init", "-q", "--bare", str(remote)], check=True, timeout=60)
-    subprocess.run(
-        ["git", f"--git-dir={remote}", "fetch", "-q", str(ROOT), "HEAD:refs/heads/main"],
-        check=True,
+def release(work: Path, env: dict[str, str]) -> None:
+    """The instructor: `course.py release`, then the `git push` it prints."""
+    done = subprocess.run(
+        [sys.executable, str(work / "course.py"), "release"],
+        capture_output=True,
+        text=True,
+        env=env,
         timeout=120,
     )
-    subprocess.run(
-        ["git", f"--git-dir={remote}", "symbolic-ref", "HEAD", "refs/heads/main"],
-        check=True,
-        timeout=60,
-    )
+    assert done.returncode == 0, done.stderr
+    git(work, "push", "-q", "origin", "main", "student", env=env)
+
+
+def make_remote(tmp: Path) -> Path:
+    """A bare repository standing in for the course's GitHub repository: the instructor's
+    checkout (``tmp/instructor``) released the student edition and pushed main and student."""
+    env = _git_course.git_env(tmp / "git-home")
+    work = _git_course.course_repo(tmp / "instructor", env)
+    remote = tmp / "git+server" / f"{COURSE}.git"
+    remote.parent.mkdir()
+    git(tmp, "init", "-q", "--bare", "-b", "main", str(remote), env=env)
+    git(work, "remote", "add", "origin", str(remote), env=env)
+    release(work, env)
     return remote
 
 
@@ -708,10 +722,8 @@ def edit_and_update(hub: Hub, student: Student, link: str) -> dict:
         f"api/contents/{COURSE}/my_answers.txt",
         json={"type": "file", "format": "text", "content": "exercise 3: 90 degrees\n"},
     )
-    # the instructor: a clarified title in the same notebook, and a new file
-    work = hub.tmp / "instructor"
-    git = ["git", "-C", str(work), "-c", "user.name=Instructor", "-c", "user.email=i@example.edu"]
-    subprocess.run(["git", "clone", "-q", str(hub.remote), str(work)], check=True, timeout=120)
+    # the instructor: a clarified title in the same notebook and a new notebook, released
+    work = hub.instructor
     edited = work / EDITED
     text = edited.read_text(encoding="utf-8")
     title = json.loads(text)["cells"][0]["source"][0]  # '# 01 · The rotation matrix\n'
@@ -720,28 +732,31 @@ def edit_and_update(hub: Hub, student: Student, link: str) -> dict:
     new_title = title.rstrip("\n") + " (revised)\n"
     text = text.replace(encoded, json.dumps(new_title, ensure_ascii=False)[1:-1], 1)
     edited.write_text(text, encoding="utf-8")
-    (work / "notebooks" / "ANNOUNCEMENT.md").write_text("Exercise 4 is due on Friday.\n")
-    subprocess.run([*git, "add", "-A"], check=True, timeout=60)
-    subprocess.run(
-        [*git, "commit", "-q", "-m", "Week 2: title, announcement"], check=True, timeout=60
+    v4 = nbformat.v4
+    week2 = v4.new_notebook(
+        cells=[
+            v4.new_markdown_cell("# 10 · Week 2\n\nExercise 4 is due on Friday."),
+            v4.new_code_cell("# Worked solution\nanswer = 4", metadata={"tags": ["solution"]}),
+            v4.new_markdown_cell(
+                "Say: 4 is the one they ask about.", metadata={"slideshow": {"slide_type": "notes"}}
+            ),
+        ],
+        metadata={"course": {"summary": "What is due in week 2.", "minutes": 5}},
     )
-    subprocess.run([*git, "push", "-q", "origin", "main"], check=True, timeout=120)
+    nbformat.write(week2, work / WEEK2)
+    git(work, "add", "-A", env=hub.git_env)
+    git(work, "commit", "-q", "-m", "Week 2: title, announcement", env=hub.git_env)
+    release(work, hub.git_env)
     # the student: the same link again
     result = student.follow(link)
     merged = json.loads((course / EDITED).read_text(encoding="utf-8"))
-    log = subprocess.run(
-        ["git", "-C", str(course), "log", "--format=%an: %s", "-5"],
-        capture_output=True,
-        text=True,
-        check=True,
-        timeout=60,
-    ).stdout
+    log = git(course, "log", "--format=%an: %s", "-5", env=hub.git_env)
     return {
         "result": result,
         "title": "".join(merged["cells"][0]["source"]).splitlines()[0],
         "new_title": new_title.rstrip("\n"),
         "note_kept": any(_text(c["source"]) == note for c in merged["cells"]),
-        "announcement": (course / "notebooks" / "ANNOUNCEMENT.md").is_file(),
+        "announcement": (course / WEEK2).is_file(),
         "answers": (course / "my_answers.txt").read_text()
         if (course / "my_answers.txt").exists()
         else None,
@@ -770,42 +785,31 @@ def test_course_on_a_hub(hub, budget):
     patterns = sanitizers()
     t_start = time.monotonic()
     ready, start_cpu = start_servers(hub)
-    link = hub_link_module.hub_link(hub.url, repo=hub.remote_url, branch="main")
+    link = hub_link_module.hub_link(
+        hub.url, repo=hub.remote_url, branch="student", root=hub.instructor, allow_local_repo=True
+    )
     students = [Student(hub, name) for name in STUDENTS]
     try:
         # every student clicks the link (at the same time, as at the start of a class)
         with ThreadPoolExecutor(len(students)) as pool:
             clicks = list(pool.map(lambda s: first_click(s, link), students))
-        tracked = subprocess.run(
-            ["git", f"--git-dir={hub.remote}", "ls-tree", "-r", "--name-only", "main"],
-            capture_output=True,
-            text=True,
-            check=True,
-            timeout=60,
-        ).stdout.split()
+        tracked = git(hub.remote, "ls-tree", "-r", "--name-only", "student", env=hub.git_env)
+        tracked = tracked.split()
         assert INDEX in tracked and HEAVIEST in tracked and EDITED in tracked
         for student, click in zip(students, clicks, strict=True):
             course = hub.home(student.name) / COURSE
             assert click["targetpath"] == COURSE, f"the link clones into {click['targetpath']}"
-            assert click["branch"] == "main", f"the link asks for branch {click['branch']}"
+            assert click["branch"] == "student", f"the link asks for branch {click['branch']}"
             assert click["repo"] == hub.remote_url
-            head = subprocess.run(
-                ["git", "-C", str(course), "rev-parse", "HEAD"],
-                capture_output=True,
-                text=True,
-                check=True,
-                timeout=60,
-            ).stdout.strip()
-            want = subprocess.run(
-                ["git", f"--git-dir={hub.remote}", "rev-parse", "main"],
-                capture_output=True,
-                text=True,
-                check=True,
-                timeout=60,
-            ).stdout.strip()
-            assert head == want, f"{student.name} has {head}, the remote's main is {want}"
+            head = git(course, "rev-parse", "HEAD", env=hub.git_env)
+            want = git(hub.remote, "rev-parse", "student", env=hub.git_env)
+            assert head == want, f"{student.name} has {head}, the remote's student is {want}"
             missing = [f for f in tracked if not (course / f).is_file()]
             assert not missing, f"{student.name}'s copy lacks {missing[:10]}"
+            # the student edition, and nothing of the answer key
+            assert len(list((course / "notebooks").glob("*.ipynb"))) >= 10
+            found = leaks(hub.home(student.name), hub.instructor, hub.git_env)
+            assert not found, f"{student.name} received:\n" + "\n".join(found[:20])
             # the link opens the index notebook of the clone, in JupyterLab
             assert click["path"] == f"lab/tree/{COURSE}/{INDEX}", click["path"]
             assert click["landing"].status_code == 200, click["landing"].url
@@ -840,7 +844,9 @@ def test_course_on_a_hub(hub, budget):
             f"the instructor's update did not arrive: title {update['title']!r}\n"
             + update["result"]["output"][-2000:]
         )
-        assert update["announcement"], "the instructor's new file did not arrive"
+        assert update["announcement"], "the instructor's new notebook did not arrive"
+        found = leaks(hub.home(students[0].name), hub.instructor, hub.git_env)
+        assert not found, "after the update:\n" + "\n".join(found[:20])
         assert update["note_kept"], "the student's own cell was lost in the update"
         assert update["answers"] == "exercise 3: 90 degrees\n", "the student's file changed"
         assert "nbgitpuller: Automatic commit by nbgitpuller" in update["git_log"], update

@@ -2,7 +2,9 @@
 
 The link is checked the way nbgitpuller reads it (tornado decodes the query like
 ``urllib.parse.parse_qs``): every value must come back exactly, whatever characters the
-repository URL holds. tests/test_hub.py follows the link on a real hub.
+repository URL holds. It hands out the student branch by default, refuses a repository on this
+machine (unless a test says so) and a ``--path`` that the students would not get.
+tests/test_hub.py follows the link on a real hub.
 """
 
 from __future__ import annotations
@@ -49,7 +51,7 @@ def test_link_opens_the_index_of_the_clone_in_jupyterlab():
     assert query == {
         "repo": REPO,
         "urlpath": "lab/tree/rotations-course/notebooks/00_index.ipynb",
-        "branch": "main",
+        "branch": "student",
         "targetpath": "rotations-course",
     }
 
@@ -68,9 +70,13 @@ def test_branch_is_in_the_link(branch):
     assert query["branch"] == branch
 
 
-def test_default_branch_is_main():
+def test_default_branch_is_the_student_branch_release_makes():
+    # the link is for students: main holds the worked solutions and the speaker notes
     _, query = parts(hl.hub_link("https://hub.example.edu/", REPO))
-    assert query["branch"] == "main"
+    assert query["branch"] == "student"
+    assert hl.parser().parse_args(["https://hub.example.edu/"]).branch == "student"
+    branch_help = next(a.help for a in hl.parser()._actions if "--branch" in a.option_strings)
+    assert "course.py release" in branch_help and "student" in branch_help
 
 
 @pytest.mark.parametrize(
@@ -83,7 +89,8 @@ def test_default_branch_is_main():
     ],
 )
 def test_repository_url_survives_any_characters(repo):
-    link = hl.hub_link("https://hub.example.edu/", repo)
+    local = repo.startswith("file:")
+    link = hl.hub_link("https://hub.example.edu/", repo, allow_local_repo=local)
     _, query = parts(link)
     assert query["repo"] == repo
     assert set(query) == {"repo", "urlpath", "branch", "targetpath"}
@@ -93,8 +100,8 @@ def test_repository_url_survives_any_characters(repo):
 def test_path_to_open():
     _, query = parts(hl.hub_link("https://h.edu", REPO, path="notebooks/07_interpolation.ipynb"))
     assert query["urlpath"] == "lab/tree/rotations-course/notebooks/07_interpolation.ipynb"
-    _, query = parts(hl.hub_link("https://h.edu", REPO, path="./notebooks//x.ipynb"))
-    assert query["urlpath"] == "lab/tree/rotations-course/notebooks/x.ipynb"
+    _, query = parts(hl.hub_link("https://h.edu", REPO, path="./notebooks//00_index.ipynb"))
+    assert query["urlpath"] == "lab/tree/rotations-course/notebooks/00_index.ipynb"
 
 
 @pytest.mark.parametrize(
@@ -177,10 +184,87 @@ def test_bad_path(path):
         hl.hub_link("https://hub.example.edu/", REPO, path=path)
 
 
-def test_local_repository_path_becomes_a_file_url(tmp_path):
-    _, query = parts(hl.hub_link("https://h.edu/", str(tmp_path / "course.git")))
-    assert query["repo"] == (tmp_path / "course.git").as_uri()
-    assert query["targetpath"] == "course"
+@pytest.mark.parametrize(
+    "repo",
+    ["/srv/git/course.git", "file:///srv/git/course.git", "./course.git", "~/course.git", "."],
+)
+def test_repository_on_this_machine_is_refused(repo):
+    with pytest.raises(hl.HubLinkError) as info:
+        hl.hub_link("https://hub.example.edu/", repo)
+    message = str(info.value)
+    assert "on this machine" in message and "https://" in message and "\n" not in message
+
+
+def test_local_repository_only_for_tests(tmp_path, capsys):
+    # the hub test's hub runs on the same machine as its bare repository: it says so
+    _, query = parts(hl.hub_link("https://h.edu/", str(tmp_path / "c.git"), allow_local_repo=True))
+    assert query["repo"] == (tmp_path / "c.git").as_uri()
+    assert query["targetpath"] == "c"
+    argv = ["https://h.edu/", "--repo", str(tmp_path / "c.git")]
+    assert hl.main(argv) == 2
+    err = capsys.readouterr().err
+    assert "on this machine" in err and err.count("\n") == 1
+    assert hl.main([*argv, "--allow-local-repo"]) == 0
+    assert capsys.readouterr().out.strip() == hl.hub_link(
+        "https://h.edu/", str(tmp_path / "c.git"), allow_local_repo=True
+    )
+    allow = next(a.help for a in hl.parser()._actions if "--allow-local-repo" in a.option_strings)
+    assert allow.startswith("for tests: a repository on this machine")
+
+
+# --- --path: a file the students get ------------------------------------------------------------
+
+
+def _commit(repo: Path, branch: str, files: list[str]) -> None:
+    """Commit empty ``files`` to ``branch`` of ``repo`` (an orphan branch, as release makes)."""
+    git = ["git", "-C", str(repo), "-c", "user.name=T", "-c", "user.email=t@example.edu"]
+    subprocess.run([*git, "checkout", "-q", "--orphan", branch], check=True, timeout=60)
+    for name in files:
+        (repo / name).parent.mkdir(parents=True, exist_ok=True)
+        (repo / name).write_text("{}\n")
+    subprocess.run([*git, "add", *files], check=True, timeout=60)
+    subprocess.run([*git, "commit", "-q", "-m", "release"], check=True, timeout=60)
+
+
+def test_path_is_looked_up_in_the_branch_if_the_checkout_has_it(tmp_path):
+    root = _git_repo(tmp_path)
+    _commit(root, "student", [hl.INDEX, "notebooks/05_quaternion_algebra.ipynb"])
+    link = hl.hub_link(
+        "https://h.edu/", REPO, path="notebooks/05_quaternion_algebra.ipynb", root=root
+    )
+    assert parts(link)[1]["urlpath"].endswith("/notebooks/05_quaternion_algebra.ipynb")
+    # in this checkout's notebooks, but not in what the branch holds
+    with pytest.raises(hl.HubLinkError) as info:
+        hl.hub_link("https://h.edu/", REPO, path="notebooks/07_interpolation.ipynb", root=root)
+    assert f"not in branch student of {root}" in str(info.value)
+    # a branch the checkout does not have: the edition this checkout builds
+    hl.hub_link("https://h.edu/", REPO, "fall", path="notebooks/07_interpolation.ipynb", root=root)
+
+
+@pytest.mark.parametrize(
+    "path", ["notebooks", "notebooks/rise.css", "README.md", "rotlib/__init__.py", "LICENSE"]
+)
+def test_path_in_the_student_edition(tmp_path, path):
+    root = _git_repo(tmp_path)  # no branch student: the edition tools/editions.py builds
+    link = hl.hub_link("https://h.edu/", REPO, path=path, root=root)
+    assert parts(link)[1]["urlpath"] == f"lab/tree/rotations-course/{path}"
+
+
+@pytest.mark.parametrize(
+    ("path", "says"),
+    [
+        ("notebooks/07_interpolaton.ipynb", "did you mean notebooks/07_interpolation.ipynb?"),
+        ("notebooks/7_interpolation.ipynb", "did you mean notebooks/07_interpolation.ipynb?"),
+        ("tools/editions.py", "e.g. notebooks/00_index.ipynb"),  # in the source only
+        ("CONTRIBUTING.md", "not in the student edition"),
+    ],
+)
+def test_path_not_in_the_student_edition(tmp_path, path, says):
+    with pytest.raises(hl.HubLinkError) as info:
+        hl.hub_link("https://h.edu/", REPO, path=path, root=_git_repo(tmp_path))
+    message = str(info.value)
+    assert message.startswith(f"--path {path} is not in ") and says in message
+    assert "\n" not in message
 
 
 # --- the repository from the git remote ---------------------------------------------------------
@@ -220,6 +304,17 @@ def test_repository_from_origin(tmp_path, remote, public):
     _, query = parts(hl.hub_link("https://hub.example.edu/", root=root))
     assert query["repo"] == public
     assert query["targetpath"] == "rotations-course"
+
+
+@pytest.mark.parametrize("remote", ["/srv/git/rotations-course.git", "file:///srv/git/r.git"])
+def test_local_origin_is_refused(tmp_path, remote):
+    # a clone of a clone: its origin is a folder, which no student's server can reach
+    root = _git_repo(tmp_path, ("origin", remote))
+    with pytest.raises(hl.HubLinkError) as info:
+        hl.hub_link("https://hub.example.edu/", root=root)
+    assert "git remote origin" in str(info.value) and "on this machine" in str(info.value)
+    _, query = parts(hl.hub_link("https://hub.example.edu/", root=root, allow_local_repo=True))
+    assert query["repo"].startswith("file:///srv/git/")
 
 
 def test_only_remote_is_used_even_if_not_origin(tmp_path):
@@ -274,18 +369,19 @@ def test_script_runs_on_its_own():
         [sys.executable, str(SCRIPT), "--help"], capture_output=True, text=True, timeout=60
     )
     assert done.returncode == 0 and "nbgitpuller" in done.stdout
+    assert "course.py release" in done.stdout and "--allow-local-repo" in done.stdout
 
 
-def test_readme_shows_the_link_the_command_prints():
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    section = readme.partition("## Teaching with a JupyterHub")[2]
-    assert section, "README.md has no section 'Teaching with a JupyterHub'"
+def test_instructors_guide_shows_the_link_the_command_prints():
+    guide = (ROOT / "docs" / "instructors.md").read_text(encoding="utf-8")
+    section = guide.partition("## Teaching with a JupyterHub")[2]
+    assert section, "docs/instructors.md has no section 'Teaching with a JupyterHub'"
     printed = re.search(
         r"^https://hub\.example\.edu/hub/user-redirect/git-pull\?\S+$", section, re.M
     )
-    assert printed, "the README's hub section shows no example link"
+    assert printed, "the guide's hub section shows no example link"
     command = re.search(r"^python3 course\.py hub-link (https://\S+) (.*--repo .*)$", section, re.M)
-    assert command, "the README's hub section shows no `hub-link ... --repo` example"
+    assert command, "the guide's hub section shows no `hub-link ... --repo` example"
     argv = [command[1], *command[2].split()]
     link = hl.hub_link(
         argv[0], repo=argv[argv.index("--repo") + 1], branch=argv[argv.index("--branch") + 1]

@@ -1,13 +1,19 @@
 """The nbgitpuller link that hands this course out on a JupyterHub.
 
+    python3 course.py release       # first: commit the student edition to the branch student
+    git push origin student
     python3 course.py hub-link https://hub.example.edu/
     python3 course.py hub-link https://hub.example.edu/ --branch spring-2027
     python3 course.py hub-link https://hub.example.edu/ --repo https://github.com/jane/rotations-course
 
 A student who clicks the link logs in to the hub (if not logged in yet), gets their server
-started, and nbgitpuller clones the repository into their home (first click) or merges the
+started, and nbgitpuller clones the branch into their home (first click) or merges the
 instructor's new commits into their copy (later clicks, keeping the student's edits), then opens
 ``notebooks/00_index.ipynb`` in JupyterLab.
+
+The branch is ``student`` unless ``--branch`` says otherwise: the student edition (no worked
+solutions, no speaker notes) that ``course.py release`` commits, with a history of its own
+(tools/release.py says why). A link to ``main`` would hand out the answer key.
 
 The link is ``HUB/hub/user-redirect/git-pull?repo=...&urlpath=...&branch=...&targetpath=...``:
 ``user-redirect`` sends each student to their own server; ``targetpath`` names the folder the
@@ -15,13 +21,25 @@ course is cloned into (the repository's name, without ``.git``) and ``urlpath`` 
 notebook inside that folder. Every value is percent-encoded.
 
 The repository is the ``origin`` remote of this checkout (an SSH remote is turned into its public
-https address, and credentials in a remote URL are dropped), or ``--repo``. Bad input raises
-:class:`HubLinkError` with a one-line message; ``main`` prints it and exits with 2.
+https address, and credentials in a remote URL are dropped), or ``--repo``. A repository on this
+machine (a path, a ``file://`` URL) is refused: no student's server can reach it. Only the hub
+test, whose hub runs on the same machine as its bare repository, passes
+``--allow-local-repo``.
+
+``--path`` must be in what the students get, or the link would open a missing file: it is looked
+up in the branch if this checkout has it (``git cat-file -e BRANCH:PATH``, so after a release,
+exactly what was committed), else in the student edition that tools/editions.py would build from
+this checkout (a branch that is only on the remote, or not released yet).
+
+Bad input raises :class:`HubLinkError` with a one-line message; ``main`` prints it and exits
+with 2.
 """
 
 from __future__ import annotations
 
 import argparse
+import difflib
+import importlib.util
 import posixpath
 import re
 import subprocess
@@ -31,6 +49,8 @@ from urllib.parse import quote, urlsplit, urlunsplit
 
 ROOT = Path(__file__).resolve().parent.parent
 INDEX = "notebooks/00_index.ipynb"
+BRANCH = "student"  # what `course.py release` commits to
+GIT_S = 30
 # JupyterHub's own routes: a URL copied from the browser ("https://hub.example.edu/hub/login",
 # ".../user/jane/lab") is cut back to the hub's address in front of them
 _HUB_ROUTE = "hub"
@@ -95,8 +115,24 @@ def hub_base(hub_url: str) -> str:
     return urlunsplit((parts.scheme.lower(), parts.netloc.lower(), path, "", ""))
 
 
-def repo_url(repo: str) -> str:
-    """The repository URL as a student's server will clone it (https, http, git or file)."""
+def is_local(text: str) -> bool:
+    """A repository on this machine: a ``file:`` URL, or a path (not ``scheme://``)."""
+    if text.lower().startswith("file:"):
+        return True
+    if "://" in text:
+        return False
+    return text.startswith(("/", "./", "../", "~")) or text in (".", "..") or Path(text).exists()
+
+
+LOCAL = (
+    "is a repository on this machine, which no student's server can reach: push the student "
+    "branch to a public repository and give its address, e.g. --repo https://github.com/OWNER/REPO"
+)
+
+
+def repo_url(repo: str, allow_local: bool = False) -> str:
+    """The repository URL as a student's server will clone it (https, http or git; a path or
+    file URL only with ``allow_local``, for tests)."""
     text = (repo or "").strip()
     if not text:
         raise HubLinkError("no repository URL given (--repo https://github.com/OWNER/REPO)")
@@ -107,8 +143,11 @@ def repo_url(repo: str) -> str:
             f"{text} is an SSH address, which a student's server cannot clone (it has no SSH "
             "key): give the public https:// address, e.g. https://github.com/OWNER/REPO"
         )
-    if text.startswith("/"):
-        return Path(text).as_uri()
+    if is_local(text):
+        if not allow_local:
+            raise HubLinkError(f"{text} {LOCAL}")
+        if not text.lower().startswith("file:"):
+            return Path(text).expanduser().absolute().as_uri()
     if "://" not in text:
         raise HubLinkError(
             f"not a repository URL: {text!r}; give e.g. https://github.com/OWNER/REPO"
@@ -162,6 +201,59 @@ def check_branch(branch: str) -> str:
     return text
 
 
+def _git(root: Path, *args: str) -> str | None:
+    """``git -C root ARGS``: its output, or None if git failed (or is missing)."""
+    try:
+        done = subprocess.run(
+            ["git", "-C", str(root), *args], capture_output=True, text=True, timeout=GIT_S
+        )
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    return done.stdout if done.returncode == 0 else None
+
+
+def edition_paths() -> set[str]:
+    """Every file and folder of the student edition that tools/editions.py builds from this
+    checkout (without building it)."""
+    spec = importlib.util.spec_from_file_location("_hub_link_editions", ROOT / "tools/editions.py")
+    ed = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ed)
+    try:
+        notebooks = ed.notebook_paths()
+    except ed.BuildError:
+        notebooks = []
+    names = {"README.md", "notebooks", *ed.STUDENT_FILES}
+    names |= {f"notebooks/{p.name}" for p in notebooks}
+    names |= {f"notebooks/{name}" for name in ed.NOTEBOOK_FILES}
+    for tree in ed.STUDENT_TREES:
+        for p in [ed.ROOT / tree, *sorted((ed.ROOT / tree).rglob("*"))]:
+            rel = p.relative_to(ed.ROOT)
+            skip = any(part in ed.SKIP_NAMES or part.endswith(".egg-info") for part in rel.parts)
+            if not skip and p.suffix not in (".pyc", ".pyo"):
+                names.add(rel.as_posix())
+    return names
+
+
+def check_in_edition(path: str, branch: str, root: Path = ROOT) -> str:
+    """``path`` if the students get it: in ``branch`` of the checkout at ``root`` if it has that
+    branch, else in the student edition this checkout builds; a one-line error if not."""
+    ref = f"refs/heads/{branch}"
+    if _git(root, "rev-parse", "--verify", "--quiet", ref + "^{commit}") is not None:
+        if _git(root, "cat-file", "-e", f"{ref}:{path}") is not None:
+            return path
+        names = (_git(root, "ls-tree", "-r", "-t", "--name-only", ref) or "").splitlines()
+        where = f"branch {branch} of {root}"
+    else:
+        names = edition_paths()
+        if path in names:
+            return path
+        where = f"the student edition of {ROOT} (no branch {branch} here to look in)"
+    notebooks = sorted(n for n in names if n.endswith(".ipynb"))
+    guess = difflib.get_close_matches(path, notebooks, n=1, cutoff=0.6)
+    hint = f"did you mean {guess[0]}?" if guess else f"e.g. {INDEX}"
+    raise HubLinkError(f"--path {path} is not in {where}: give a notebook it holds, {hint}")
+
+
 def check_path(path: str) -> str:
     """A notebook or folder inside the repository, as a relative POSIX path."""
     text = (path or "").strip().replace("\\", "/")
@@ -174,7 +266,7 @@ def check_path(path: str) -> str:
 # --- the link -----------------------------------------------------------------------------------
 
 
-def origin_url(root: Path = ROOT) -> str:
+def origin_url(root: Path = ROOT, allow_local: bool = False) -> str:
     """The public URL of this checkout's git remote (``origin``, or its only remote)."""
     try:
         names = subprocess.run(
@@ -203,29 +295,36 @@ def origin_url(root: Path = ROOT) -> str:
         text=True,
         timeout=30,
     ).stdout.strip()
-    return repo_url(public_url(url))
+    if is_local(url) and not allow_local:
+        raise HubLinkError(f"the git remote {name} of {root}, {url}, {LOCAL}")
+    return repo_url(public_url(url), allow_local)
 
 
 def hub_link(
     hub_url: str,
     repo: str | None = None,
-    branch: str = "main",
+    branch: str = BRANCH,
     path: str = INDEX,
     *,
     root: Path = ROOT,
+    allow_local_repo: bool = False,
 ) -> str:
     """The nbgitpuller link that clones (or updates) ``repo`` at ``branch`` into each student's
-    home on the hub at ``hub_url`` and opens ``path`` (a notebook in the repository) in
-    JupyterLab. ``repo`` defaults to the git remote of the checkout at ``root``.
+    home on the hub at ``hub_url`` and opens ``path`` (a file of the edition) in JupyterLab.
+    ``repo`` defaults to the git remote of the checkout at ``root``, whose ``branch`` (if it has
+    one) ``path`` is looked up in. ``allow_local_repo``: for tests, a repository on this machine.
 
     >>> hub_link("https://hub.example.edu", "https://github.com/jane/rotations-course")
-    'https://hub.example.edu/hub/user-redirect/git-pull?repo=https%3A%2F%2Fgithub.com%2Fjane%2Frotations-course&urlpath=lab%2Ftree%2Frotations-course%2Fnotebooks%2F00_index.ipynb&branch=main&targetpath=rotations-course'
+    'https://hub.example.edu/hub/user-redirect/git-pull?repo=https%3A%2F%2Fgithub.com%2Fjane%2Frotations-course&urlpath=lab%2Ftree%2Frotations-course%2Fnotebooks%2F00_index.ipynb&branch=student&targetpath=rotations-course'
     """
     base = hub_base(hub_url)
-    url = repo_url(repo) if repo is not None else origin_url(root)
+    if repo is not None:
+        url = repo_url(repo, allow_local_repo)
+    else:
+        url = origin_url(root, allow_local_repo)
     branch = check_branch(branch)
     folder = clone_folder(url)
-    target = f"lab/tree/{folder}/{check_path(path)}"
+    target = f"lab/tree/{folder}/{check_in_edition(check_path(path), branch, root)}"
     query = "&".join(
         f"{key}={quote(value, safe='')}"
         for key, value in (
@@ -242,11 +341,13 @@ def hub_link(
 
 DESCRIPTION = (
     "Print the nbgitpuller link that hands the course out on a JupyterHub: a student who clicks "
-    "it gets the repository cloned into their home on the hub (later clicks merge the "
-    "instructor's new commits and keep the student's edits) and notebooks/00_index.ipynb opened "
-    "in JupyterLab. HUB_URL is the hub's address (https://hub.example.edu/). The repository is "
-    "this checkout's git remote (origin), or --repo; the hub's single-user image needs "
-    "nbgitpuller (environment.yml has it). See the README, 'Teaching with a JupyterHub'."
+    "it gets the student branch (made by `course.py release`, then pushed) cloned into their "
+    "home on the hub (later clicks merge the instructor's new releases and keep the student's "
+    "edits) and notebooks/00_index.ipynb opened in JupyterLab. HUB_URL is the hub's address "
+    "(https://hub.example.edu/). The repository is this checkout's git remote (origin), or "
+    "--repo; it must be one the students' servers can clone (public, not on this machine). The "
+    "hub's single-user image needs nbgitpuller (environment.yml has it). See docs/instructors.md, "
+    "'Teaching with a JupyterHub'."
 )
 
 
@@ -255,7 +356,12 @@ def parser(prog: str = "course.py hub-link") -> argparse.ArgumentParser:
     p.add_argument(
         "hub_url", metavar="HUB_URL", help="the hub's address, e.g. https://hub.example.edu/"
     )
-    p.add_argument("--branch", default="main", help="the branch students get (default: main)")
+    p.add_argument(
+        "--branch",
+        default=BRANCH,
+        help=f"the branch students get (default: {BRANCH}, the student edition that "
+        "`course.py release` commits: no worked solutions, no speaker notes)",
+    )
     p.add_argument(
         "--repo",
         metavar="URL",
@@ -264,7 +370,15 @@ def parser(prog: str = "course.py hub-link") -> argparse.ArgumentParser:
     p.add_argument(
         "--path",
         default=INDEX,
-        help=f"the notebook to open, relative to the repository (default: {INDEX})",
+        help=f"the notebook to open, relative to the repository (default: {INDEX}); it must be "
+        "in the branch (checked in this checkout's branch if it has one, else in the student "
+        "edition this checkout builds)",
+    )
+    p.add_argument(
+        "--allow-local-repo",
+        action="store_true",
+        help="for tests: a repository on this machine (a path or file:// URL), which the "
+        "students' servers of a real hub cannot reach",
     )
     return p
 
@@ -272,10 +386,17 @@ def parser(prog: str = "course.py hub-link") -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None, prog: str = "course.py hub-link") -> int:
     args = parser(prog).parse_args(sys.argv[1:] if argv is None else argv)
     try:
-        print(hub_link(args.hub_url, repo=args.repo, branch=args.branch, path=args.path))
+        link = hub_link(
+            args.hub_url,
+            repo=args.repo,
+            branch=args.branch,
+            path=args.path,
+            allow_local_repo=args.allow_local_repo,
+        )
     except HubLinkError as exc:
         print(f"{prog}: {exc}", file=sys.stderr)
         return 2
+    print(link)
     return 0
 
 
