@@ -52,10 +52,12 @@ def test_long_way_diagnoses(wrong, phrase):
 
 
 def test_long_way_bad_input():
-    with pytest.raises(TypeError, match="a number"):
-        ex.check_long_way_turn("-240")
-    with pytest.raises(TypeError, match="a number"):
-        ex.check_long_way_turn(True)
+    for bad, gave in (("-240", "the string '-240'"), (True, "the truth value True")):
+        res = ex.check_long_way_turn(bad)
+        assert not res
+        assert res.message == (
+            f"Not an answer yet: give a number (an angle in degrees); you gave {gave}."
+        )
     assert "one number" in ex.check_long_way_turn([1, 2]).message
     assert "NaN" in ex.check_long_way_turn(np.nan).message
 
@@ -97,9 +99,13 @@ def test_halfway_diagnoses(wrong, phrase):
 
 
 def test_halfway_bad_input():
-    with pytest.raises(TypeError, match=r"rotlib\.Quaternion or four numbers"):
-        ex.check_slerp_halfway("0.92, 0, 0, 0.38")
-    assert "shape" in ex.check_slerp_halfway([1, 0, 0]).message
+    res = ex.check_slerp_halfway("0.92, 0, 0, 0.38")
+    assert not res
+    assert res.message.startswith("Not an answer yet: give a rotlib.Quaternion or four numbers")
+    assert res.message.endswith("you gave the string '0.92, 0, 0, 0.38'.")
+    assert ex.check_slerp_halfway([1, 0, 0]).message.endswith(
+        "four numbers (s, x, y, z); you gave 3 numbers."
+    )
     assert "NaN" in ex.check_slerp_halfway([np.nan, 0, 0, 1]).message
 
 
@@ -135,6 +141,10 @@ def test_quarter_diagnoses(wrong, phrase):
 
 
 def test_quarter_bad_input():
-    with pytest.raises(TypeError, match="a number"):
-        ex.check_slerp_quarter_angle("pi/6")
+    res = ex.check_slerp_quarter_angle("pi/6")
+    assert not res
+    assert res.message == (
+        "Not an answer yet: give a number (an angle in radians); you gave the string 'pi/6'."
+    )
+    assert "NaN" in ex.check_slerp_quarter_angle(float("inf")).message
     assert "one number" in ex.check_slerp_quarter_angle(np.zeros(2)).message

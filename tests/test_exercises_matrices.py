@@ -90,13 +90,31 @@ def test_x_to_y_identity_all_columns_wrong():
 def test_x_to_y_wrong_shape():
     r = ex.check_x_to_y_y_to_z(np.eye(2))
     assert not r
-    assert "shape (2, 2)" in r.message
+    assert r.message.startswith("Not an answer yet: give a 3x3 matrix of numbers")
+    assert r.message.endswith("; you gave a 2x2 array.")
 
 
-@pytest.mark.parametrize("bad", ["R", {"a": 1}, object(), sp.Matrix(3, 3, sp.symbols("a:9"))])
-def test_x_to_y_wrong_kind(bad):
-    with pytest.raises(TypeError):
-        ex.check_x_to_y_y_to_z(bad)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("R", "the string 'R'"),
+        ({"a": 1}, "the dict {'a': 1}"),
+        (object(), "an object of type object"),
+        (sp.Matrix(3, 3, sp.symbols("a:9")), "still contains symbols (a0, a1, a2, a3, …)"),
+        ([[0, 0, 1], [1, 0], [0, 1, 0]], "entries have different lengths"),
+        ([[0, 0, 1], [1, 0, None], [0, 1, 0]], "entry [1][2] is None"),
+    ],
+)
+def test_x_to_y_wrong_kind(bad, gave):
+    r = ex.check_x_to_y_y_to_z(bad)
+    assert not r
+    assert r.message.startswith("Not an answer yet: give a 3x3 matrix of numbers")
+    assert "; you gave " in r.message and gave in r.message
+
+
+def test_x_to_y_nan():
+    r = ex.check_x_to_y_y_to_z([[0, 0, 1], [1, 0, 0], [0, np.nan, 0]])
+    assert not r and "NaN or infinity in your matrix" in r.message and "3x3 matrix" in r.message
 
 
 # --- exercise 2 ----------------------------------------------------------------------------------
@@ -143,10 +161,19 @@ def test_world_x_then_z_not_a_rotation_and_other_rotation():
     assert not r and "entry" in r.message
 
 
-@pytest.mark.parametrize("bad", ["Rz Rx", [["a", "b", "c"]] * 3, object()])
-def test_world_x_then_z_wrong_kind(bad):
-    with pytest.raises(TypeError):
-        ex.check_world_x_then_world_z(bad)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("Rz Rx", "the string 'Rz Rx'"),
+        ([["a", "b", "c"]] * 3, "a list of 3 items whose entry [0][0] is the string 'a'"),
+        (object(), "an object of type object"),
+    ],
+)
+def test_world_x_then_z_wrong_kind(bad, gave):
+    r = ex.check_world_x_then_world_z(bad)
+    assert not r
+    assert r.message.startswith("Not an answer yet: give a 3x3 matrix of numbers")
+    assert r.message.endswith(f"you gave {gave}.")
 
 
 # --- exercise 3 ----------------------------------------------------------------------------------
@@ -183,10 +210,20 @@ def test_classify_wrong_length():
     assert not r and "three" in r.message
 
 
-@pytest.mark.parametrize("bad", ["FTF", [1, 0, 1], 3, {"a": True}])
-def test_classify_wrong_kind(bad):
-    with pytest.raises(TypeError):
-        ex.check_which_are_rotations(bad)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("FTF", "the string 'FTF'"),
+        ([1, 0, 1], "a list of 3 items whose entry [0] is the number 1"),
+        (3, "the number 3"),
+        ({"a": True}, "the dict {'a': True}"),
+    ],
+)
+def test_classify_wrong_kind(bad, gave):
+    r = ex.check_which_are_rotations(bad)
+    assert not r
+    assert r.message.startswith("Not an answer yet: give a list of three truth values")
+    assert r.message.endswith(f"you gave {gave}.")
 
 
 def test_classify_none():
@@ -240,6 +277,14 @@ def test_ry_diagnoses(answer, words):
 
 def test_ry_none_and_wrong_kind():
     assert ex.check_ry_quarter_turn_of_z(None) is ex.NO_ANSWER
-    for bad in ("x", {"x": 1}, sp.Matrix(sp.symbols("a:3"))):
-        with pytest.raises(TypeError, match=r"three numbers|symbols"):
-            ex.check_ry_quarter_turn_of_z(bad)
+    for bad, gave in (
+        ("x", "the string 'x'"),
+        ({"x": 1}, "the dict {'x': 1}"),
+        (sp.Matrix(sp.symbols("a:3")), "still contains symbols (a0, a1, a2)"),
+        (True, "the truth value True"),
+    ):
+        r = ex.check_ry_quarter_turn_of_z(bad)
+        assert not r and r.message.startswith("Not an answer yet: give three numbers")
+        assert gave in r.message
+    r = ex.check_ry_quarter_turn_of_z([np.inf, 0, 0])
+    assert not r and "NaN or infinity in your vector" in r.message and "three numbers" in r.message

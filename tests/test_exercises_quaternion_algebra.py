@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import sympy as sp
 
 import rotlib as rl
 from rotlib import exercises as ex
@@ -63,8 +64,19 @@ def test_product_shapes_nan_and_types():
     assert "four components" in ex.check_product_by_hand([4, -6, 4], Q, P).message
     assert "shape" in ex.check_product_by_hand(np.eye(4), Q, P).message
     assert "NaN" in ex.check_product_by_hand([np.nan, 0, 0, 0], Q, P).message
-    with pytest.raises(TypeError, match="four numbers"):
-        ex.check_product_by_hand("4 + 4i - 6j + 4k", Q, P)
+    for bad, gave in (
+        ("4 + 4i - 6j + 4k", "the string '4 + 4i - 6j + 4k'"),
+        ("4,4,-6,4", "the string '4,4,-6,4'"),  # the answer of the issue, typed as a string
+        ({"s": 4}, "the dict {'s': 4}"),
+        (True, "the truth value True"),
+        ([4, 4, -6, sp.Symbol("k")], "a list of 4 items whose entry [3] is the symbol k"),
+    ):
+        res = ex.check_product_by_hand(bad, Q, P)
+        assert not res
+        assert res.message == (
+            "Not an answer yet: give four numbers (s, x, y, z) as a list or a rotlib.Quaternion; "
+            f"you gave {gave}."
+        )
     with pytest.raises(ValueError, match="one quaternion"):
         ex.check_product_by_hand(QP, [1, 2, 3], P)
 
@@ -113,8 +125,15 @@ def test_inverse_diagnoses_typical_slips():
 
 
 def test_inverse_types_and_zero():
-    with pytest.raises(TypeError, match="four numbers"):
-        ex.check_inverse_by_hand("q*/25", QI)
+    res = ex.check_inverse_by_hand("q*/25", QI)
+    assert not res and res.message.startswith("Not an answer yet: give four numbers (s, x, y, z)")
+    assert res.message.endswith("you gave the string 'q*/25'.")
+    res = ex.check_inverse_by_hand([np.inf, 0, 0, 0], QI)
+    assert (
+        not res
+        and "NaN or infinity in your answer" in res.message
+        and "four numbers" in res.message
+    )
     with pytest.raises(ValueError, match="no inverse"):
         ex.check_inverse_by_hand(INV, [0, 0, 0, 0])
 
@@ -165,5 +184,6 @@ def test_direction_other_answers_shapes_and_types():
     assert "only the vector part" in ex.check_commutator_direction([0, 0, 0, 1], QC, PC).message
     assert "shape" in ex.check_commutator_direction([[0, 0, 1]], QC, PC).message
     assert "NaN" in ex.check_commutator_direction([0, np.nan, 1], QC, PC).message
-    with pytest.raises(TypeError, match="three numbers"):
-        ex.check_commutator_direction("k", QC, PC)
+    res = ex.check_commutator_direction("k", QC, PC)
+    assert not res and res.message.startswith("Not an answer yet: give three numbers")
+    assert res.message.endswith("you gave the string 'k'.")

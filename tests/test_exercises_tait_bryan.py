@@ -66,10 +66,24 @@ def test_ypr_out_of_range_is_almost():
     assert not r and "roll φ" in r.message and "2π" in r.message
 
 
-@pytest.mark.parametrize("bad", ["0.3, -0.2, 1.0", [psi, 0.0, 1.0], {"psi": 0.3}])
-def test_ypr_type_errors(bad):
-    with pytest.raises(TypeError, match="three numbers"):
-        ex.check_yaw_pitch_roll(bad, R)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("0.3, -0.2, 1.0", "the string '0.3, -0.2, 1.0'"),
+        ([psi, 0.0, 1.0], "a list of 3 items whose entry [0] is the symbol psi"),
+        ({"psi": 0.3}, "the dict {'psi': 0.3}"),
+    ],
+)
+def test_ypr_type_errors(bad, gave):
+    res = ex.check_yaw_pitch_roll(bad, R)
+    assert not res
+    assert res.message.startswith("Not an answer yet: give three angles (psi, theta, phi)")
+    assert res.message.endswith(f"you gave {gave}.")
+
+
+def test_ypr_nan():
+    res = ex.check_yaw_pitch_roll([0.3, np.nan, 1.0], R)
+    assert not res and "NaN or infinity in your angles" in res.message
 
 
 def test_ypr_rejects_a_non_rotation_as_R():
@@ -109,10 +123,24 @@ def test_matrix_rejects_with_reason(answer, phrase):
     assert phrase in r.message
 
 
-@pytest.mark.parametrize("bad", [np.eye(3), [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "Rz*Ry*Rx"])
-def test_matrix_type_errors(bad):
-    with pytest.raises(TypeError, match="SymPy 3x3 Matrix"):
-        ex.check_yaw_pitch_roll_matrix(bad)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        (np.eye(3), "an array of shape (3, 3)"),
+        ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], "a list of 3 items"),
+        ("Rz*Ry*Rx", "the string 'Rz*Ry*Rx'"),
+    ],
+)
+def test_matrix_type_errors(bad, gave):
+    res = ex.check_yaw_pitch_roll_matrix(bad)
+    assert not res
+    assert res.message.startswith("Not an answer yet: give a SymPy 3x3 Matrix in the symbols")
+    assert res.message.endswith(f"you gave {gave}.")
+
+
+def test_matrix_nan():
+    res = ex.check_yaw_pitch_roll_matrix(sp.Matrix(3, 3, [sp.nan] * 9))
+    assert not res and "NaN or infinity" in res.message and "SymPy 3x3 Matrix" in res.message
 
 
 # --- check_lock_combination -------------------------------------------------------------------
@@ -160,10 +188,32 @@ def test_lock_rejects_with_reason(c, phrase):
     assert phrase in r.message
 
 
-@pytest.mark.parametrize("bad", ["alpha + gamma", sp.Matrix([alpha]), [alpha, gamma]])
-def test_lock_type_errors(bad):
-    with pytest.raises(TypeError, match="SymPy expression"):
-        ex.check_lock_combination(bad)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("alpha + gamma", "the string 'alpha + gamma'"),
+        (sp.Matrix([alpha]), "a SymPy matrix of shape (1, 1) that still contains symbols (alpha)"),
+        ([alpha, gamma], "a list of 2 items"),
+        (True, "the truth value True"),
+    ],
+)
+def test_lock_type_errors(bad, gave):
+    res = ex.check_lock_combination(bad)
+    assert not res
+    assert res.message.startswith("Not an answer yet: give one SymPy expression in the symbols")
+    assert res.message.endswith(f"you gave {gave}.")
+
+
+def test_symbolic_answers_without_a_real_value():
+    res = ex.check_lock_combination(sp.sqrt(alpha - 10))  # numpy gives nan: no real value
+    assert not res and "could not be evaluated to a real number" in res.message
+    res = ex.check_yaw_pitch_roll_matrix(sp.Matrix(3, 3, [sp.sqrt(psi - 10)] * 9))
+    assert not res and "could not be evaluated to numbers" in res.message
+
+
+def test_lock_nan():
+    res = ex.check_lock_combination(float("nan"))
+    assert not res and "NaN or infinity" in res.message and "alpha and gamma" in res.message
 
 
 def test_lock_value_errors():
@@ -204,10 +254,22 @@ def test_nose_rejects_with_reason(answer, phrase):
     assert phrase in r.message
 
 
-@pytest.mark.parametrize("bad", [-1, 1.0, ["down"], sp.Symbol("down")])
-def test_nose_type_errors(bad):
-    with pytest.raises(TypeError, match="'up' or 'down'"):
-        ex.check_pitch_nose_direction(bad)
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        (-1, "the number -1"),
+        (1.0, "the number 1"),
+        (["down"], "a list of 1 item"),
+        (sp.Symbol("down"), "the symbol down"),
+        (float("nan"), "the number nan"),
+    ],
+)
+def test_nose_type_errors(bad, gave):
+    res = ex.check_pitch_nose_direction(bad)
+    assert not res
+    assert res.message == (
+        f"Not an answer yet: give the word 'up' or 'down', in quotes (a string); you gave {gave}."
+    )
 
 
 @pytest.mark.parametrize("pitch", [0.0, np.pi / 2, 2.0])

@@ -6,7 +6,8 @@ r"""Exercises of notebook 07 (quaternion interpolation): a checker per exercise.
 * :func:`check_slerp_quarter_angle`: the rotation angle between :math:`q_0` and
   :math:`\operatorname{slerp}(q_0, q_1, \frac14)`.
 
-Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong.
+Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong, also when
+the answer is not a number (or not four numbers) at all.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..quaternion import Quaternion
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import NO_ANSWER, CheckResult, checker, parse_numbers
 
 __all__ = [
     "LONG_WAY_Q1",
@@ -35,19 +36,15 @@ QUARTER_Q1 = Quaternion.from_axis_angle([0.0, 1.0, 0.0], np.pi / 2)
 """The end of :func:`check_slerp_quarter_angle`: 90° about y."""
 
 
-def _one_number(answer: object, what: str) -> float | CheckResult:
-    """`answer` as one float, a CheckResult for a wrong shape or NaN; TypeError for non-numbers."""
-    if isinstance(answer, bool):
-        raise TypeError(f"{what} must be a number, got bool")
-    a = as_numbers(answer, what, "a number")
+def _one_number(answer: object, what: str, unit: str) -> float | CheckResult:
+    """`answer` as one float, or a CheckResult for a wrong shape (AnswerError for non-numbers)."""
+    a = parse_numbers(answer, what, f"a number (an angle in {unit})")
     if a.size != 1:
         return CheckResult(False, f"{what} is one number; yours has shape {a.shape}.")
-    x = float(a.reshape(()))
-    if not np.isfinite(x):
-        return CheckResult(False, f"{what} is NaN or infinite.")
-    return x
+    return float(a.reshape(()))
 
 
+@checker
 def check_long_way_turn(answer: object) -> CheckResult:
     r"""Check the predicted signed angle (degrees, about +z) of slerp without the flip.
 
@@ -79,7 +76,7 @@ def check_long_way_turn(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
-    x = _one_number(answer, "your angle")
+    x = _one_number(answer, "your angle", "degrees")
     if isinstance(x, CheckResult):
         return x
     right = -240.0
@@ -148,25 +145,16 @@ def check_long_way_turn(answer: object) -> CheckResult:
     )
 
 
-def _as_quaternion4(answer: object, what: str) -> np.ndarray | CheckResult:
-    if isinstance(answer, Quaternion):
-        a = answer.array
-    else:
-        a = as_numbers(answer, what, "a rotlib.Quaternion or four numbers (s, x, y, z)")
-    if a.shape != (4,):
-        return CheckResult(
-            False,
-            f"{what} must be one quaternion, four numbers (s, x, y, z); yours has shape {a.shape}.",
-        )
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, f"{what} contains NaN or infinite entries.")
-    return np.asarray(a, dtype=float)
+def _as_quaternion4(answer: object, what: str) -> np.ndarray:
+    expected = "a rotlib.Quaternion or four numbers (s, x, y, z)"
+    return parse_numbers(answer, what, expected, shape=(4,))
 
 
 def _same_up_to_sign(a: np.ndarray, b: np.ndarray, tol: float) -> bool:
     return min(np.abs(a - b).max(), np.abs(a + b).max()) <= tol
 
 
+@checker
 def check_slerp_halfway(answer: object) -> CheckResult:
     r"""Check :math:`\operatorname{slerp}(q_0, q_1, \frac12)` for :math:`q_0 = 1`, q1 = 90° about z.
 
@@ -194,8 +182,6 @@ def check_slerp_halfway(answer: object) -> CheckResult:
     if answer is None:
         return NO_ANSWER
     a = _as_quaternion4(answer, "your quaternion")
-    if isinstance(a, CheckResult):
-        return a
     c8, s8 = np.cos(np.pi / 8), np.sin(np.pi / 8)
     right = np.array([c8, 0.0, 0.0, s8])
     tol = 1e-9
@@ -265,6 +251,7 @@ def check_slerp_halfway(answer: object) -> CheckResult:
     )
 
 
+@checker
 def check_slerp_quarter_angle(answer: object) -> CheckResult:
     r"""Check the rotation angle (radians) between q0 and slerp(q0, q1, 1/4).
 
@@ -295,7 +282,7 @@ def check_slerp_quarter_angle(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
-    x = _one_number(answer, "your angle")
+    x = _one_number(answer, "your angle", "radians")
     if isinstance(x, CheckResult):
         return x
     right = np.pi / 6

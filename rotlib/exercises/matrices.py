@@ -11,15 +11,18 @@ r"""Exercises of the rotation-matrix notebook (01): a checker per exercise.
   the sign error of R_y (the classic one), a turn that keeps z, a half turn, a vector that left
   the zx plane or changed its length, and a hand-rounded answer.
 
-Answers may be numpy arrays, nested lists or SymPy matrices of numbers.
+Answers may be numpy arrays, nested lists or SymPy matrices of numbers; any other answer (a
+string, a wrong shape, NaN, ...) gets a ✘ line that says what is expected.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from ..matrices import is_rotation_matrix, rot_x, rot_y, rot_z
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import NO_ANSWER, CheckResult, checker, describe, not_an_answer, parse_numbers
 
 __all__ = [
     "MATRICES_TO_CLASSIFY",
@@ -37,16 +40,10 @@ def _vec(a: np.ndarray) -> str:
     return "(" + ", ".join(f"{x:.3g}" for x in (a + 0.0)) + ")"  # + 0.0 turns -0 into 0
 
 
-def _as_matrix(answer: object, what: str) -> np.ndarray | CheckResult:
-    """`answer` as a float array, or a CheckResult when its shape is not 3 x 3."""
-    a = as_numbers(
-        answer, what, "a 3x3 matrix of numbers (numpy array, nested list or SymPy Matrix)"
-    )
-    if a.shape != (3, 3):
-        return CheckResult(False, f"Not yet: {what} has shape {a.shape}; a rotation matrix is 3x3.")
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, f"Not yet: {what} contains NaN or infinite entries.")
-    return a
+def _as_matrix(answer: object, what: str) -> np.ndarray:
+    """`answer` as a 3x3 float array (AnswerError for anything else)."""
+    expected = "a 3x3 matrix of numbers (numpy array, nested list or SymPy Matrix)"
+    return parse_numbers(answer, what, expected, shape=(3, 3))
 
 
 def _close(a: np.ndarray, b: np.ndarray) -> bool:
@@ -59,6 +56,7 @@ _CYCLIC = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 """R e1 = e2, R e2 = e3, hence R e3 = e2 x e3 = e1."""
 
 
+@checker
 def check_x_to_y_y_to_z(answer: object) -> CheckResult:
     r"""Exercise 1: the rotation matrix R with :math:`R e_1 = e_2` and :math:`R e_2 = e_3`.
 
@@ -76,11 +74,6 @@ def check_x_to_y_y_to_z(answer: object) -> CheckResult:
         Which columns are wrong and what they should be; whether the answer is the transpose
         (the axes written as rows) or has a left-handed third column.
 
-    Raises
-    ------
-    TypeError
-        If `answer` is not a matrix of numbers.
-
     Examples
     --------
     >>> from rotlib import exercises as ex
@@ -90,8 +83,6 @@ def check_x_to_y_y_to_z(answer: object) -> CheckResult:
     if answer is None:
         return NO_ANSWER
     a = _as_matrix(answer, "your matrix")
-    if isinstance(a, CheckResult):
-        return a
     R = _CYCLIC
     if _close(a, R):
         return CheckResult(
@@ -131,6 +122,7 @@ def check_x_to_y_y_to_z(answer: object) -> CheckResult:
 # --- exercise 2 -----------------------------------------------------------------------------------
 
 
+@checker
 def check_world_x_then_world_z(answer: object) -> CheckResult:
     r"""Exercise 2: first 90° about the world x axis, then 90° about the world z axis.
 
@@ -146,11 +138,6 @@ def check_world_x_then_world_z(answer: object) -> CheckResult:
     CheckResult
         Explains a swapped order, a single factor, the inverse, or angles given in degrees.
 
-    Raises
-    ------
-    TypeError
-        If `answer` is not a matrix of numbers.
-
     Examples
     --------
     >>> import numpy as np, rotlib as rl
@@ -161,8 +148,6 @@ def check_world_x_then_world_z(answer: object) -> CheckResult:
     if answer is None:
         return NO_ANSWER
     a = _as_matrix(answer, "your matrix")
-    if isinstance(a, CheckResult):
-        return a
     q = np.pi / 2
     right = rot_z(q) @ rot_x(q)
     if _close(a, right):
@@ -230,6 +215,7 @@ _WHY = (
 _TRUTH = (False, True, False)
 
 
+@checker
 def check_which_are_rotations(answer: object) -> CheckResult:
     r"""Exercise 3: which of :data:`MATRICES_TO_CLASSIFY` are rotation matrices?
 
@@ -245,11 +231,6 @@ def check_which_are_rotations(answer: object) -> CheckResult:
     CheckResult
         For each wrong verdict, the reason.
 
-    Raises
-    ------
-    TypeError
-        If `answer` is not a sequence of three booleans.
-
     Examples
     --------
     >>> from rotlib import exercises as ex
@@ -258,12 +239,15 @@ def check_which_are_rotations(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
-    expected = "a list of three booleans, e.g. [True, False, True]"
-    if isinstance(answer, (str, bytes, dict, set)) or not hasattr(answer, "__len__"):
-        raise TypeError(f"answer must be {expected}, got {type(answer).__name__}")
+    expected = "a list of three truth values, one per matrix, e.g. [True, False, True]"
+    if isinstance(answer, (str, bytes, dict, set)) or not isinstance(answer, Sequence | np.ndarray):
+        raise not_an_answer(expected, answer)
     items = list(answer)
-    if not all(isinstance(x, (bool, np.bool_)) for x in items):
-        raise TypeError(f"answer must be {expected}, got {items!r}")
+    for n, x in enumerate(items):
+        if not isinstance(x, (bool, np.bool_)):
+            raise not_an_answer(
+                expected, answer, f"{describe(answer)} whose entry [{n}] is {describe(x)}"
+            )
     if len(items) != 3:
         return CheckResult(
             False, f"Not yet: give one verdict per matrix, three in all (you gave {len(items)})."
@@ -285,6 +269,7 @@ def check_which_are_rotations(answer: object) -> CheckResult:
 # --- exercise 4 (a prediction) --------------------------------------------------------------------
 
 
+@checker
 def check_ry_quarter_turn_of_z(answer: object) -> CheckResult:
     r"""Prediction: where does :math:`R_y(+90°)` send :math:`z = e_3`?
 
@@ -304,11 +289,6 @@ def check_ry_quarter_turn_of_z(answer: object) -> CheckResult:
         an answer with a y component (a turn about y keeps it), a vector of another length
         (a rotation keeps lengths) and an answer close to x but rounded.
 
-    Raises
-    ------
-    TypeError
-        If `answer` is not numbers.
-
     Examples
     --------
     >>> from rotlib import exercises as ex
@@ -319,7 +299,7 @@ def check_ry_quarter_turn_of_z(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
-    a = as_numbers(answer, "your vector", "three numbers (the image of z), e.g. [0, 1, 0]")
+    a = parse_numbers(answer, "your vector", "three numbers (the image of z), e.g. [0, 1, 0]")
     a = a.reshape(-1) if a.shape in ((3, 1), (1, 3)) else a
     if a.shape != (3,):
         return CheckResult(
@@ -327,8 +307,6 @@ def check_ry_quarter_turn_of_z(answer: object) -> CheckResult:
             f"Not yet: your vector has shape {a.shape}; give the three "
             "world coordinates of the image of z.",
         )
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, "Not yet: your vector contains NaN or infinite entries.")
     right = np.array([1.0, 0.0, 0.0])
     if _close(a, right):
         return CheckResult(

@@ -7,14 +7,15 @@ r"""Exercises of notebook 05 (quaternion algebra): a checker per exercise.
 
 Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong: the typical
 slips (the factors in the wrong order, a lost cross product, the sign of u·v, the conjugate
-without the division, a rounded answer) are recognised by name.
+without the division, a rounded answer) are recognised by name, and an answer that is not four
+numbers (a string such as ``"4,4,-6,4"``, three numbers, NaN) is told what is expected.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import NO_ANSWER, CheckResult, as_numbers, checker, parse_numbers
 
 __all__ = [
     "check_commutator_direction",
@@ -25,17 +26,12 @@ __all__ = [
 _ATOL = 1e-9
 
 
-def _quaternion(x: object, what: str) -> np.ndarray:
-    """A quaternion given as rotlib.Quaternion, SymPy quaternion or 4 numbers, as an array."""
-    comps = getattr(x, "components", None)  # rotlib.sym.Quaternion
-    if comps is not None:
-        x = list(comps)
-    x = getattr(x, "array", x)  # rotlib.Quaternion
-    return as_numbers(x, what, "a quaternion: a rotlib.Quaternion or four numbers (s, x, y, z)")
+_QUATERNION = "four numbers (s, x, y, z) as a list or a rotlib.Quaternion"
 
 
 def _given(x: object, name: str) -> np.ndarray:
-    q = _quaternion(x, name)
+    """A quaternion of the exercise (rotlib.Quaternion, rotlib.sym.Quaternion or 4 numbers)."""
+    q = as_numbers(x, name, _QUATERNION)
     if q.shape != (4,):
         raise ValueError(f"{name} must be one quaternion (4 components), got shape {q.shape}")
     return q
@@ -54,7 +50,7 @@ def _fmt(q: np.ndarray) -> str:
 
 
 def _answer_quaternion(answer: object) -> np.ndarray | CheckResult:
-    a = _quaternion(answer, "your answer")
+    a = parse_numbers(answer, "your answer", _QUATERNION)
     if a.shape == (3,):
         return CheckResult(
             False,
@@ -63,8 +59,6 @@ def _answer_quaternion(answer: object) -> np.ndarray | CheckResult:
         )
     if a.shape != (4,):
         return CheckResult(False, f"Give one quaternion (s, x, y, z); yours has shape {a.shape}.")
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, "Your answer contains NaN or infinite components.")
     return a
 
 
@@ -76,6 +70,7 @@ def _rounded(a: np.ndarray, b: np.ndarray) -> bool:
     return bool(np.abs(a - b).max() <= 5e-3 * max(1.0, float(np.abs(b).max())))
 
 
+@checker
 def check_product_by_hand(answer: object, q: object, p: object) -> CheckResult:
     r"""Check the product qp of two given quaternions, computed by hand.
 
@@ -93,8 +88,9 @@ def check_product_by_hand(answer: object, q: object, p: object) -> CheckResult:
 
     Raises
     ------
-    TypeError
-        If the answer is not numbers (say, a string).
+    TypeError, ValueError
+        If q or p is not one quaternion (the answer never raises: a string such as
+        ``"4,4,-6,4"`` gets a ✘ line saying what is expected).
 
     Examples
     --------
@@ -148,6 +144,7 @@ def check_product_by_hand(answer: object, q: object, p: object) -> CheckResult:
     )
 
 
+@checker
 def check_inverse_by_hand(answer: object, q: object) -> CheckResult:
     r"""Check the inverse :math:`q^{-1}` of a given quaternion, computed by hand.
 
@@ -166,8 +163,8 @@ def check_inverse_by_hand(answer: object, q: object) -> CheckResult:
 
     Raises
     ------
-    TypeError
-        If the answer is not numbers (say, a string).
+    TypeError, ValueError
+        If q is not one quaternion, or is 0 (the answer never raises).
 
     Examples
     --------
@@ -228,6 +225,7 @@ def check_inverse_by_hand(answer: object, q: object) -> CheckResult:
     )
 
 
+@checker
 def check_commutator_direction(answer: object, q: object, p: object) -> CheckResult:
     r"""Check a *prediction*: which way does the vector part of :math:`qp - pq` point?
 
@@ -248,8 +246,9 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
 
     Raises
     ------
-    TypeError
-        If the answer is not numbers (say, the string ``"k"``).
+    TypeError, ValueError
+        If q or p is not one quaternion (the answer never raises: the string ``"k"`` gets a ✘
+        line asking for three numbers).
 
     Examples
     --------
@@ -262,7 +261,7 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
     qq, pp = _given(q, "q"), _given(p, "p")
     if answer is None:
         return NO_ANSWER
-    a = as_numbers(answer, "your answer", "three numbers: a direction (x, y, z)")
+    a = parse_numbers(answer, "your answer", "three numbers: a direction (x, y, z)")
     if a.shape == (4,):
         return CheckResult(
             False,
@@ -271,8 +270,6 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
         )
     if a.shape != (3,):
         return CheckResult(False, f"Give a direction of three numbers; yours has shape {a.shape}.")
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, "Your direction contains NaN or infinite entries.")
     u, v = qq[1:], pp[1:]
     w = 2.0 * np.cross(u, v)
     nw, na = float(np.linalg.norm(w)), float(np.linalg.norm(a))

@@ -12,7 +12,9 @@ which entry of the matrix differs, at which sample point):
 * :func:`check_pitch_nose_direction`: a prediction, does a positive pitch lift the nose or lower it?
 
 The symbolic answers are compared numerically at a few seeded sample points in [-2, 2]
-(the same points on every run), as :func:`rotlib.exercises.check_expression` does.
+(the same points on every run), as :func:`rotlib.exercises.check_expression` does. An answer of
+the wrong kind (a string where a SymPy matrix is expected, NaN, a number where the word 'up' or
+'down' is asked for, ...) gets a ✘ line that says what is expected.
 """
 
 from __future__ import annotations
@@ -25,7 +27,15 @@ from .. import _validate as v
 from .._conventions import AXES, parse_sequence
 from ..euler import euler_to_matrix
 from ..matrices import rot_axis
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import (
+    NO_ANSWER,
+    CheckResult,
+    checker,
+    finite_expression,
+    not_an_answer,
+    parse_numbers,
+    real_values,
+)
 
 __all__ = [
     "check_lock_combination",
@@ -53,10 +63,11 @@ def _worst_entry(A: np.ndarray, B: np.ndarray) -> tuple[float, tuple[int, int]]:
 
 
 def _as_three_numbers(answer: object) -> np.ndarray:
-    expected = "three numbers (psi, theta, phi) in radians, e.g. a list or an array (no symbols)"
-    return as_numbers(answer, "the answer", expected)
+    expected = "three angles (psi, theta, phi) in radians, e.g. a list or an array (no symbols)"
+    return parse_numbers(answer, "your angles", expected, shape=(3,))
 
 
+@checker
 def check_yaw_pitch_roll(answer: object, R: object, atol: float = 1e-6) -> CheckResult:
     r"""Check yaw, pitch, roll :math:`(\psi, \theta, \varphi)` of the rotation matrix `R`.
 
@@ -82,8 +93,9 @@ def check_yaw_pitch_roll(answer: object, R: object, atol: float = 1e-6) -> Check
 
     Raises
     ------
-    TypeError
-        If `answer` is not three numbers (a string, symbols, ...).
+    ValueError
+        If `R` is not one rotation matrix (the answer never raises: a string, symbols, two
+        numbers, ... get a ✘ line saying what is expected).
 
     Examples
     --------
@@ -97,17 +109,11 @@ def check_yaw_pitch_roll(answer: object, R: object, atol: float = 1e-6) -> Check
     """
     if answer is None:
         return NO_ANSWER
-    a = _as_three_numbers(answer)
     M = v.as_matrices(R, "R")
     if M.shape != (3, 3):
         raise ValueError(f"R must be one 3x3 rotation matrix, got shape {M.shape}")
     v.check_rotation_matrices(M, "R")
-    if a.shape != (3,):
-        return CheckResult(
-            False, f"Give three angles (psi, theta, phi); your answer has shape {a.shape}."
-        )
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, "Your angles contain NaN or infinite values.")
+    a = _as_three_numbers(answer)
 
     def error(angles: np.ndarray, seq: str, transpose: bool = False) -> float:
         E = euler_to_matrix(angles, seq)
@@ -228,6 +234,7 @@ def _product_name(order: tuple[int, ...], signs: tuple[int, ...]) -> str:
     return " ".join(parts)
 
 
+@checker
 def check_yaw_pitch_roll_matrix(answer: object, samples: int = 5, seed: int = 0) -> CheckResult:
     r"""Check a SymPy matrix for yaw ψ, pitch θ, roll φ: :math:`R_z(\psi) R_y(\theta) R_x(\varphi)`.
 
@@ -236,10 +243,8 @@ def check_yaw_pitch_roll_matrix(answer: object, samples: int = 5, seed: int = 0)
     `samples` seeded points; when it differs, the checker tries the other five orders of the
     three factors and the sign of each angle, and says which product the student built.
 
-    Raises
-    ------
-    TypeError
-        If `answer` is not a SymPy matrix (a numpy array, a list, a string, ...).
+    An answer that is not a SymPy matrix (a numpy array, a list, a string, ...) gets a ✘ line
+    saying what is expected.
 
     Examples
     --------
@@ -255,23 +260,25 @@ def check_yaw_pitch_roll_matrix(answer: object, samples: int = 5, seed: int = 0)
     if answer is None:
         return NO_ANSWER
     sp = _sympy()
+    expected = (
+        "a SymPy 3x3 Matrix in the symbols psi, theta, phi (e.g. a product of sym.rot_z(psi), "
+        "sym.rot_y(theta), sym.rot_x(phi))"
+    )
     if not isinstance(answer, sp.MatrixBase):
-        raise TypeError(
-            "the answer must be a SymPy 3x3 Matrix in the symbols psi, theta, phi (e.g. a "
-            f"product of sym.rot_z(psi), sym.rot_y(theta), sym.rot_x(phi)), got "
-            f"{type(answer).__name__}"
-        )
+        raise not_an_answer(expected, answer)
     if answer.shape != (3, 3):
         return CheckResult(
             False, f"Your matrix has shape {answer.shape}; a rotation matrix is 3x3."
         )
+    finite_expression(answer, "your matrix", expected)
     f = _lambdify_by_name(answer, _YPR_NAMES, "Your matrix")
     if isinstance(f, CheckResult):
         return f
     points = _sample_points(3, samples, seed)
     try:
-        values = [np.array(f(*p), dtype=float) for p in points]
-    except (TypeError, ValueError):
+        with np.errstate(all="ignore"):
+            values = [real_values(f(*p)) for p in points]
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
         return CheckResult(
             False,
             "Your matrix could not be evaluated to numbers; build it from "
@@ -351,6 +358,7 @@ def _half_pi_sign(beta: object) -> int:
     raise ValueError(f"beta must be pi/2 or -pi/2 (a Tait-Bryan lock), got {beta!r}")
 
 
+@checker
 def check_lock_combination(
     answer: object, seq: str = "XYZ", beta: object = np.pi / 2, samples: int = 5, seed: int = 0
 ) -> CheckResult:
@@ -364,10 +372,9 @@ def check_lock_combination(
 
     Raises
     ------
-    TypeError
-        If `answer` is not a SymPy expression (or a number).
     ValueError
-        If `seq` is not an intrinsic Tait-Bryan sequence or `beta` is not ±π/2.
+        If `seq` is not an intrinsic Tait-Bryan sequence or `beta` is not ±π/2 (the answer never
+        raises: a string, a matrix, a list get a ✘ line asking for an expression).
 
     Examples
     --------
@@ -386,21 +393,19 @@ def check_lock_combination(
         raise ValueError(f"seq must be an intrinsic Tait-Bryan sequence such as 'XYZ', got {seq!r}")
     sgn = _half_pi_sign(beta)
     sp = _sympy()
-    if isinstance(answer, (str, bytes)) or isinstance(answer, sp.MatrixBase):
-        raise TypeError(
-            "the answer must be a SymPy expression in alpha and gamma (e.g. "
-            f"alpha - gamma), got {type(answer).__name__}"
-        )
+    expected = (
+        "one SymPy expression in the symbols alpha and gamma (made with "
+        "sympy.symbols('alpha gamma'))"
+    )
+    if isinstance(answer, (str, bytes, bool)) or isinstance(answer, sp.MatrixBase):
+        raise not_an_answer(expected, answer)
     try:
         expr = sp.sympify(answer, strict=True)
     except (sp.SympifyError, TypeError):
-        raise TypeError(
-            f"the answer must be a SymPy expression in alpha and gamma, got {type(answer).__name__}"
-        ) from None
+        raise not_an_answer(expected, answer) from None
     if not isinstance(expr, sp.Expr):
-        raise TypeError(
-            f"the answer must be a SymPy expression in alpha and gamma, got {type(answer).__name__}"
-        )
+        raise not_an_answer(expected, answer)
+    finite_expression(expr, "your combination", expected)
     f = _lambdify_by_name(expr, ("alpha", "gamma"), "Your combination")
     if isinstance(f, CheckResult):
         return f
@@ -408,8 +413,9 @@ def check_lock_combination(
     b = sgn * np.pi / 2
     points = _sample_points(2, samples, seed)
     try:
-        cs = [float(f(*p)) for p in points]
-    except (TypeError, ValueError):
+        with np.errstate(all="ignore"):
+            cs = [float(real_values(f(*p))) for p in points]
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
         return CheckResult(False, "Your combination could not be evaluated to a real number.")
     li, lj = AXES[i], AXES[j]
     beta_txt = "π/2" if sgn > 0 else "-π/2"
@@ -464,6 +470,7 @@ def check_lock_combination(
 _DIRECTIONS = ("up", "down")
 
 
+@checker
 def check_pitch_nose_direction(answer: object, pitch: float = 0.3) -> CheckResult:
     r"""Check a prediction: does the pitch θ = `pitch` lift the nose of the aircraft or lower it?
 
@@ -487,10 +494,9 @@ def check_pitch_nose_direction(answer: object, pitch: float = 0.3) -> CheckResul
 
     Raises
     ------
-    TypeError
-        If `answer` is not a string (a number such as -1 included: answer in words).
     ValueError
-        If `pitch` is 0 or not in (-π/2, π/2).
+        If `pitch` is 0 or not in (-π/2, π/2). (An answer that is not a string, a number such as
+        -1 included, gets a ✘ line: the answer is a word.)
 
     Examples
     --------
@@ -506,10 +512,7 @@ def check_pitch_nose_direction(answer: object, pitch: float = 0.3) -> CheckResul
     if not (0.0 < abs(theta) < np.pi / 2):
         raise ValueError(f"pitch must be a non-zero angle in (-π/2, π/2) radians, got {pitch!r}")
     if not isinstance(answer, str):
-        raise TypeError(
-            "the answer must be the word 'up' or 'down' (a string), got "
-            f"{type(answer).__name__} {answer!r}"
-        )
+        raise not_an_answer("the word 'up' or 'down', in quotes (a string)", answer)
     word = answer.strip().lower()
     height = float(rot_axis(1, theta)[2, 0])  # z component of R_y(θ) e_x
     right = "up" if height > 0 else "down"
