@@ -136,6 +136,44 @@ def test_github_workflow_is_valid_and_runs_the_ci_script_on_push_and_pull_reques
     # test command (test_ci_runs_the_readme_test_command checks that part)
 
 
+PAGES = ROOT / ".github" / "workflows" / "pages.yml"
+
+
+def test_pages_workflow_is_valid_and_publishes_the_site_from_main():
+    import subprocess
+    import sys
+
+    import yaml
+
+    lint = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "check_jsonschema",
+            "--builtin-schema",
+            "vendor.github-workflows",
+            str(PAGES),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert lint.returncode == 0, lint.stdout + lint.stderr
+    flow = yaml.safe_load(PAGES.read_text())
+    triggers = flow.get("on", flow.get(True))  # YAML 1.1 reads a bare `on` as True
+    assert triggers["push"]["branches"] == ["main"]
+    build, deploy = flow["jobs"]["build"], flow["jobs"]["deploy"]
+    run = " ".join(step.get("run", "") for step in build["steps"])
+    assert "python3 course.py build --only site" in run
+    assert '--repo "https://github.com/${{ github.repository }}"' in run
+    (upload,) = [s for s in build["steps"] if s.get("uses", "").startswith("actions/upload-pages")]
+    assert upload["with"]["path"] == "build/site"
+    assert deploy["needs"] == "build"
+    assert [s["uses"].split("@")[0] for s in deploy["steps"]] == ["actions/deploy-pages"]
+    assert deploy["permissions"] == {"pages": "write", "id-token": "write"}
+    assert flow["permissions"] == {"contents": "read"}  # the build job can write nothing
+
+
 def test_readme_example_prints_what_its_comments_say():
     import contextlib
     import io
