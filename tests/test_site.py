@@ -1,24 +1,15 @@
 """The course website (tools/build_site.py): the student edition as a static site that works from
 disk and from any static host, with nothing from the network.
 
-Built once per session (the ``editions`` fixture: every edition, with a repository and a hub
-given, so that the pages have their launch links), its pages are checked against facts taken
-from the notebooks themselves (the second build, byte-identical, is test_editions.py's): a page per notebook with the notebook's title, as many headings and
-code cells as the student notebook has (fewer than the source notebook, which has the solutions),
-an admonition for every Note and Erratum box, the index's titles, summaries and minutes from the
-notebooks' metadata, previous/next in the course's order, the launch links Binder and the hub's
-nbgitpuller link would be built from, the slide decks. Nothing of a worked solution, a speaker
-note or an instructor cell is in it, and a second build is byte-identical.
-
-A small site (two notebooks, in a checkout whose ``origin`` is a local path, as a CI clone has)
-has no launch link at all. Bad input is a one-line error.
-
-In Debian's Chromium (tests/_browser.py; skipped without /usr/bin/chromium), every page opened
-from ``file://`` with every other request aborted and counted (there must be none): the
-mathematics typeset by the local MathJax, no raw ``$``, ``\\begin`` or ``\\frac`` left, every
-figure loaded, the kernel-free animations playing, previous/next, the deck and the launch links
-there; ``search.html?q=slerp`` finds the lessons on slerp. Screenshots of the index, a lesson and
-the search go to build/screenshots/site-*.png (git-ignored).
+Built once per session (the ``editions`` fixture of conftest.py: every edition, with a
+repository and a hub given, so that the pages have their launch links), its pages are checked
+against facts taken from the notebooks themselves: a page per notebook with the notebook's title,
+as many headings and code cells as the student notebook has (fewer than the source notebook,
+which has the solutions), an admonition for every Note and Erratum box, the index's titles,
+summaries and minutes from the notebooks' metadata, previous/next in the course's order, the
+launch links Binder and the hub's nbgitpuller link would be built from, the slide decks. Nothing
+of a worked solution, a speaker note or an instructor cell is in it. (That a second build is
+byte-identical is checked for every edition in test_editions.py.)
 """
 
 from __future__ import annotations
