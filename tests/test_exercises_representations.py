@@ -44,10 +44,13 @@ def test_prediction_counts_in_the_message_are_true():
 
 def test_prediction_no_answer_and_bad_input():
     assert ex.check_composition_prediction(None) is NO_ANSWER
-    with pytest.raises(TypeError, match="'matrix', 'quaternion' or 'same'"):
-        ex.check_composition_prediction(27)
-    with pytest.raises(TypeError, match="got 'euler'"):
-        ex.check_composition_prediction("euler")
+    expected = (
+        "Not an answer yet: give one of the words 'matrix', 'quaternion' or 'same', in quotes"
+    )
+    res = ex.check_composition_prediction(27)
+    assert not res and res.message == expected + "; you gave the number 27."
+    res = ex.check_composition_prediction("euler")
+    assert not res and res.message == expected + "; you gave the string 'euler'."
 
 
 # --- check_quaternion_batch_bytes ----------------------------------------------------------------
@@ -84,10 +87,11 @@ def test_bytes_diagnoses(answer, words):
 
 def test_bytes_no_answer_and_bad_input():
     assert ex.check_quaternion_batch_bytes(None) is NO_ANSWER
-    with pytest.raises(TypeError, match="number of bytes"):
-        ex.check_quaternion_batch_bytes("32 MB")
-    with pytest.raises(TypeError, match="number of bytes"):
-        ex.check_quaternion_batch_bytes(True)
+    expected = "Not an answer yet: give a number of bytes (an int such as 123_456); you gave "
+    res = ex.check_quaternion_batch_bytes("32 MB")
+    assert not res and res.message == expected + "the string '32 MB'."
+    res = ex.check_quaternion_batch_bytes(True)
+    assert not res and res.message == expected + "the truth value True."
     with pytest.raises(ValueError, match="positive integer"):
         ex.check_quaternion_batch_bytes(32, n=0)
     assert not ex.check_quaternion_batch_bytes(float("inf"))
@@ -119,9 +123,11 @@ def test_hinge_diagnoses(answer, words):
 
 def test_hinge_no_answer_and_bad_input():
     assert ex.check_hinge_trig_calls(None) is NO_ANSWER
-    with pytest.raises(TypeError, match="pair of counts"):
-        ex.check_hinge_trig_calls("2, 2")
-    with pytest.raises(TypeError, match="pair of counts"):
-        ex.check_hinge_trig_calls((2, 2, 2))
-    with pytest.raises(TypeError, match="each count must be a number"):
-        ex.check_hinge_trig_calls(("2", 2))
+    expected = "Not an answer yet: give a pair of counts (direct, via quaternion), e.g. (3, 1)"
+    for bad, gave in (
+        ("2, 2", "the string '2, 2'"),
+        ((2, 2, 2), "a tuple of 3 items"),
+        (("2", 2), "a count that is the string '2'"),
+    ):
+        res = ex.check_hinge_trig_calls(bad)
+        assert not res and res.message == f"{expected}; you gave {gave}."

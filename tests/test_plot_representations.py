@@ -20,20 +20,6 @@ def _close():
     plt.close("all")
 
 
-def test_memory_bars_are_the_given_bytes_and_the_dof_line():
-    data = {"Euler angles": 24, "quaternion": 32, "matrix": 72}
-    ax = rp.plot_memory_per_rotation(data)
-    assert [p.get_height() for p in ax.patches] == [24, 32, 72]
-    assert [t.get_text() for t in ax.get_xticklabels()] == list(data)
-    (line,) = ax.get_lines()
-    assert np.allclose(line.get_ydata(), 24)  # 3 degrees of freedom x 8 bytes
-
-
-def test_memory_rejects_a_non_dict():
-    with pytest.raises(TypeError, match="dict"):
-        rp.plot_memory_per_rotation([24, 32])
-
-
 def test_operation_costs_bars_follow_tasks_and_kinds():
     costs = {"A": {"mul": 16, "add": 12}, "B": {"mul": 27, "add": 18, "trig": 6}}
     ax = rp.plot_operation_costs(costs, kinds=("trig", "mul", "add"))
@@ -44,10 +30,11 @@ def test_operation_costs_bars_follow_tasks_and_kinds():
 
 def test_representation_colours_are_distinct_and_used():
     assert len(set(rp.REPRESENTATION_COLORS.values())) == 4
-    ax = rp.plot_memory_per_rotation({"quaternion": 32, "matrix": 72})
-    colors = [matplotlib.colors.to_hex(p.get_facecolor()) for p in ax.patches]
+    ax, _ = rp.plot_interpolation_by_representation([0, 0.5, 0], [1, 0.7, 0.5], n=21)
+    colors = [matplotlib.colors.to_hex(line.get_color()) for line in ax.get_lines()[:3]]
     assert colors == [
-        matplotlib.colors.to_hex(rp.REPRESENTATION_COLORS[k]) for k in ("quaternion", "matrix")
+        matplotlib.colors.to_hex(rp.REPRESENTATION_COLORS[k])
+        for k in ("Euler angles", "axis-angle", "quaternion")
     ]
 
 
@@ -72,12 +59,21 @@ def test_speeds_axis_angle_uses_angles_up_to_pi():
     assert w["axis-angle"].mean() < 2 * w["quaternion"].mean()
 
 
-def test_interpolation_plot_draws_the_three_speed_curves():
-    ax, (_, w) = rp.plot_interpolation_by_representation([0, 0.5, 0], [1, 0.7, 0.5], n=21)
+def test_interpolation_plot_draws_the_angle_turned_and_the_direct_angle():
+    e0, e1 = [0.2, 0.3, 0.0], [2.8, 0.4, 2.6]
+    ax, (_, w) = rp.plot_interpolation_by_representation(e0, e1, n=101)
     lines = ax.get_lines()
-    assert len(lines) == 3
-    for line, key in zip(lines, w, strict=True):
-        assert np.allclose(line.get_ydata(), w[key])
+    assert len(lines) == 4  # three representations and the angle between the ends
+    for line, key in zip(lines[:3], w, strict=True):
+        assert np.allclose(line.get_xdata(), np.linspace(0, 1, 101))
+        turned = line.get_ydata()
+        assert turned[0] == 0 and np.all(np.diff(turned) >= 0)
+        assert np.isclose(turned[-1], w[key].mean())  # t runs over [0, 1]: total = mean speed
+    direct = rl.Quaternion.from_euler(e1, "ZXZ").angle_to(rl.Quaternion.from_euler(e0, "ZXZ"))
+    assert np.allclose(lines[3].get_ydata(), direct)
+    assert np.isclose(lines[2].get_ydata()[-1], direct)  # quaternion slerp: no detour
+    assert lines[0].get_ydata()[-1] > 3 * direct  # linear Euler angles: a detour
+    assert len({line.get_linestyle() for line in lines}) == 4  # told apart without colour
 
 
 def test_gram_schmidt_gives_rotations_and_keeps_rotations():

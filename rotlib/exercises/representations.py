@@ -15,7 +15,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from ._check import NO_ANSWER, CheckResult
+from ._check import NO_ANSWER, CheckResult, checker, describe, not_an_answer
 
 __all__ = [
     "COMPOSITION_CHOICES",
@@ -47,6 +47,7 @@ _COUNTS = (
 )
 
 
+@checker
 def check_composition_prediction(answer: object) -> CheckResult:
     """Check the prediction: which needs more multiplications to compose two rotations?
 
@@ -60,11 +61,6 @@ def check_composition_prediction(answer: object) -> CheckResult:
     CheckResult
         Explains the counts (27 multiplications for 3x3 matrices, 16 for quaternions).
 
-    Raises
-    ------
-    TypeError
-        If the answer is not a string.
-
     Examples
     --------
     >>> from rotlib import exercises as ex
@@ -75,14 +71,12 @@ def check_composition_prediction(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
+    expected = "one of the words 'matrix', 'quaternion' or 'same', in quotes"
     if not isinstance(answer, str):
-        raise TypeError(
-            "answer must be one of the strings 'matrix', 'quaternion' or 'same', "
-            f"got {type(answer).__name__}"
-        )
+        raise not_an_answer(expected, answer)
     key = _ALIASES.get(answer.strip().lower())
     if key is None:
-        raise TypeError(f"answer must be one of 'matrix', 'quaternion' or 'same', got {answer!r}")
+        raise not_an_answer(expected, answer)
     if key == "matrix":
         return CheckResult(
             True,
@@ -99,15 +93,16 @@ def check_composition_prediction(answer: object) -> CheckResult:
     return CheckResult(False, "Not the same: " + _COUNTS)
 
 
-def _int_answer(answer: object, what: str) -> int:
+def _int_answer(answer: object) -> int:
+    expected = "a number of bytes (an int such as 123_456)"
     if isinstance(answer, bool) or isinstance(answer, str) or not isinstance(answer, Real):
-        raise TypeError(
-            f"{what} must be a number of bytes (an int such as 123_456), got "
-            f"{type(answer).__name__}"
-        )
+        raise not_an_answer(expected, answer)
+    if abs(answer) > 1e300:  # no float holds it
+        raise not_an_answer(expected, answer, f"{describe(answer)}, too large to compute with")
     return answer
 
 
+@checker
 def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
     """Check the number of bytes a batch of `n` rotlib quaternions takes (float64, 4 per rotation).
 
@@ -126,8 +121,8 @@ def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
 
     Raises
     ------
-    TypeError
-        If the answer is not a number.
+    ValueError
+        If `n` is not a positive integer (an answer that is not a number gets a ✘ line).
 
     Examples
     --------
@@ -141,7 +136,7 @@ def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
         raise ValueError(f"n must be a positive integer, got {n!r}")
     if answer is None:
         return NO_ANSWER
-    a = float(_int_answer(answer, "answer"))
+    a = float(_int_answer(answer))
     if not np.isfinite(a):
         return CheckResult(False, "The answer must be a finite number of bytes.")
     right = 4 * 8 * n
@@ -181,6 +176,7 @@ def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
     )
 
 
+@checker
 def check_hinge_trig_calls(answer: object) -> CheckResult:
     """Check the trig calls per frame for a hinge stored as (θ, a), a fixed: (direct, via q).
 
@@ -196,11 +192,6 @@ def check_hinge_trig_calls(answer: object) -> CheckResult:
         Right is ``(2, 2)``. Recognises ``(2, 0)`` (forgetting that q must first be made from
         θ), 6 (Euler angles' count) and ``(1, ...)`` (sin and cos counted as one call).
 
-    Raises
-    ------
-    TypeError
-        If the answer is not a pair of numbers.
-
     Examples
     --------
     >>> from rotlib import exercises as ex
@@ -211,18 +202,12 @@ def check_hinge_trig_calls(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
-    if (
-        isinstance(answer, (str, bytes))
-        or not isinstance(answer, (tuple, list))
-        or len(answer) != 2
-    ):
-        raise TypeError(
-            "answer must be a pair of counts (direct, via quaternion), e.g. (3, 1), "
-            f"got {type(answer).__name__}"
-        )
+    expected = "a pair of counts (direct, via quaternion), e.g. (3, 1)"
+    if not isinstance(answer, (tuple, list)) or len(answer) != 2:
+        raise not_an_answer(expected, answer)
     for x in answer:
         if isinstance(x, bool) or not isinstance(x, Real):
-            raise TypeError(f"each count must be a number, got {type(x).__name__}")
+            raise not_an_answer(expected, answer, f"a count that is {describe(x)}")
     direct, via_q = answer
     if (direct, via_q) == (2, 2):
         return CheckResult(

@@ -1,11 +1,10 @@
 r"""Figures for notebook 09 (which representation to use): the evidence behind the pros and cons.
 
-* :func:`plot_memory_per_rotation`: bytes per rotation of each representation, against the three
-  degrees of freedom of a rotation;
 * :func:`plot_operation_costs`: operation counts (trig calls, square roots, divisions,
   multiplications, additions) of conversions and compositions, as grouped bars;
 * :func:`representation_speeds` / :func:`plot_interpolation_by_representation`: angular speed
-  along the interpolation of Euler angles, of axis-angle (the lecture's slerp) and of quaternions;
+  along the interpolation of Euler angles, of axis-angle (the lecture's slerp) and of quaternions,
+  and the angle each turns in all (the detour against the angle between the two ends);
 * :func:`composition_drift` / :func:`plot_composition_drift`: how far products of many small
   rotations drift off SO(3) (matrices) or off the unit sphere (quaternions), with and without
   re-normalising;
@@ -30,7 +29,6 @@ __all__ = [
     "plot_breaking_points",
     "plot_composition_drift",
     "plot_interpolation_by_representation",
-    "plot_memory_per_rotation",
     "plot_operation_costs",
     "representation_speeds",
 ]
@@ -52,63 +50,6 @@ def _color(name: str) -> str:
         if key.lower().split()[0].startswith(first) and first:
             return col
     return "tab:pink"
-
-
-def plot_memory_per_rotation(nbytes: dict, dof: int = 3, bytes_per_float: int = 8, ax=None):
-    """Bars of the bytes one rotation takes in each representation, with the ``dof`` floats line.
-
-    Parameters
-    ----------
-    nbytes : dict
-        ``{name: bytes per rotation}``, e.g. measured with numpy's ``.nbytes`` / batch size.
-    dof : int, default 3
-        Degrees of freedom of a rotation; drawn as a dashed line at ``dof * bytes_per_float``.
-    bytes_per_float : int, default 8
-        Size of one float (8 for numpy's float64).
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    ax
-
-    Examples
-    --------
-    >>> import matplotlib; matplotlib.use("Agg")
-    >>> import rotlib.plot as rp
-    >>> ax = rp.plot_memory_per_rotation({"quaternion": 32, "matrix": 72})
-    >>> [round(p.get_height()) for p in ax.patches]
-    [32, 72]
-    """
-    if not isinstance(nbytes, dict) or not nbytes:
-        raise TypeError(f"nbytes must be a non-empty dict {{name: bytes}}, got {nbytes!r}")
-    if ax is None:
-        _, ax = plt.subplots(figsize=(7.0, 3.4), layout="constrained")
-    names = list(nbytes)
-    values = [float(nbytes[n]) for n in names]
-    bars = ax.bar(names, values, color=[_color(n) for n in names])
-    for bar, val in zip(bars, values, strict=True):
-        floats = val / bytes_per_float
-        ax.annotate(
-            f"{val:.0f} B = {floats:.0f} floats",
-            (bar.get_x() + bar.get_width() / 2, val),
-            ha="center",
-            va="bottom",
-            fontsize=10,
-            xytext=(0, 2),
-            textcoords="offset points",
-        )
-    ax.axhline(
-        dof * bytes_per_float,
-        ls="--",
-        color="k",
-        lw=1,
-        label=f"{dof} degrees of freedom × {bytes_per_float} bytes",
-    )
-    ax.legend(loc="upper left", fontsize=9)
-    ax.set_ylabel("bytes per rotation (float64)")
-    ax.set_ylim(0, max(values) * 1.2)
-    ax.set_title("Memory per rotation")
-    return ax
 
 
 def plot_operation_costs(costs: dict, kinds=_KINDS, ax=None, title="Operations per rotation"):
@@ -212,24 +153,50 @@ def representation_speeds(angles0, angles1, seq: str = "ZXZ", n: int = 201):
     return 0.5 * (t[1:] + t[:-1]), speeds
 
 
+_LINESTYLES = {"Euler angles": ":", "axis-angle": "-.", "quaternion": "-"}
+_SCHEMES = {
+    "Euler angles": "Euler angles, linear",
+    "axis-angle": "axis-angle, the lecture's slerp",
+    "quaternion": "quaternion slerp",
+}
+
+
 def plot_interpolation_by_representation(angles0, angles1, seq: str = "ZXZ", n: int = 201, ax=None):
-    """Plot :func:`representation_speeds`: one curve per representation.
+    """Plot the angle turned so far along each interpolation of :func:`representation_speeds`.
+
+    One curve per representation (the running sum of its steps' angles, from 0 at t = 0), and a
+    dashed line at the angle of the rotation from the first end to the second: a curve that ends
+    above the line took a detour.
 
     Returns
     -------
     ax, (t_mid, speeds)
+        As :func:`representation_speeds` returns them.
     """
     t_mid, speeds = representation_speeds(angles0, angles1, seq, n)
     if ax is None:
         _, ax = plt.subplots(figsize=(7.5, 3.4), layout="constrained")
+    t = np.linspace(0.0, 1.0, n)
+    dt = t[1] - t[0]
     for name, w in speeds.items():
-        ax.plot(t_mid, w, lw=2, color=_color(name), label=f"interpolate {name}")
+        turned = np.concatenate([[0.0], np.cumsum(w) * dt])
+        ax.plot(
+            t,
+            turned,
+            _LINESTYLES.get(name, "-"),
+            lw=2.5,
+            color=_color(name),
+            label=_SCHEMES.get(name, name),
+        )
+    q0 = Quaternion.from_euler(np.asarray(angles0, dtype=float), seq)
+    direct = float(Quaternion.from_euler(np.asarray(angles1, dtype=float), seq).angle_to(q0))
+    ax.axhline(direct, ls="--", color="k", lw=1, label=f"angle between the ends, {direct:.2f} rad")
     ax.set_xlabel("t")
-    ax.set_ylabel("angular speed (rad per unit t)")
+    ax.set_ylabel("angle turned so far (rad)")
     ax.set_ylim(0.0, None)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=9)
-    ax.set_title("Interpolating between the same two rotations")
+    ax.legend(fontsize=10, loc="upper left")
+    ax.set_title("Angle turned between the same two rotations")
     return ax, (t_mid, speeds)
 
 
