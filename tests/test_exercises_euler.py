@@ -104,10 +104,27 @@ def test_matrix_wrong_shape():
 SYMBOLIC = sp.Matrix(sp.symbols("a:9")).reshape(3, 3)
 
 
-@pytest.mark.parametrize("bad", ["R", {"a": 1}, [[1, 2], [3]], SYMBOLIC])
-def test_matrix_wrong_kind_raises_type_error(bad):
-    with pytest.raises(TypeError):
-        ex.check_euler_matrix(bad, ANGLES, "ZXZ")
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("R", "the string 'R'"),
+        ({"a": 1}, "the dict {'a': 1}"),
+        ([[1, 2], [3]], "a nested list whose entries have different lengths"),
+        (
+            SYMBOLIC,
+            "a SymPy matrix of shape (3, 3) that still contains symbols (a0, a1, a2, a3, …)",
+        ),
+    ],
+)
+def test_matrix_wrong_kind_is_explained(bad, gave):
+    res = ex.check_euler_matrix(bad, ANGLES, "ZXZ")
+    assert not res
+    assert res.message == (
+        "Not an answer yet: give a 3x3 matrix of numbers (numpy array or nested list); "
+        f"you gave {gave}."
+    )
+    res = ex.check_euler_matrix(np.full((3, 3), np.nan), ANGLES, "ZXZ")
+    assert not res and "NaN or infinity in your matrix" in res.message
 
 
 def test_matrix_bad_sequence_and_angles():
@@ -193,10 +210,20 @@ def test_angles_other_sequences():
         assert ex.check_euler_angles(found, R_GIVEN, seq)
 
 
-@pytest.mark.parametrize("bad", ["0.1 0.2 0.3", object(), sp.symbols("a b c")])
-def test_angles_wrong_kind_raises_type_error(bad):
-    with pytest.raises(TypeError):
-        ex.check_euler_angles(bad, R_GIVEN, "ZXZ")
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("0.1 0.2 0.3", "the string '0.1 0.2 0.3'"),
+        (object(), "an object of type object"),
+        (sp.symbols("a b c"), "a tuple of 3 items whose entry [0] is the symbol a"),
+    ],
+)
+def test_angles_wrong_kind_is_explained(bad, gave):
+    res = ex.check_euler_angles(bad, R_GIVEN, "ZXZ")
+    assert not res
+    assert res.message == (
+        f"Not an answer yet: give three angles (alpha, beta, gamma) in radians; you gave {gave}."
+    )
 
 
 def test_angles_target_must_be_rotation():
@@ -241,10 +268,25 @@ def test_lock_degrees_and_none():
     assert ex.check_gimbal_lock_betas(None, "ZYX") is ex.NO_ANSWER
 
 
-@pytest.mark.parametrize("bad", ["0, pi", [sp.Symbol("b")], {"beta": 0}])
-def test_lock_wrong_kind_raises_type_error(bad):
-    with pytest.raises(TypeError):
-        ex.check_gimbal_lock_betas(bad, "ZXZ")
+@pytest.mark.parametrize(
+    ("bad", "gave"),
+    [
+        ("0, pi", "the string '0, pi'"),
+        ([sp.Symbol("b")], "a list of 1 item whose entry [0] is the symbol b"),
+        ({"beta": 0}, "the dict {'beta': 0}"),
+        (True, "the truth value True"),
+    ],
+)
+def test_lock_wrong_kind_is_explained(bad, gave):
+    res = ex.check_gimbal_lock_betas(bad, "ZXZ")
+    assert not res
+    assert res.message == (
+        f"Not an answer yet: give a list of angles in radians, e.g. [0.1, 0.2]; you gave {gave}."
+    )
+    assert (
+        "NaN or infinity in your β values" in ex.check_gimbal_lock_betas([0, np.nan], "ZXZ").message
+    )
+    assert ex.check_gimbal_lock_betas(sp.pi / 2, "ZYX").message.startswith("Not yet: missing")
 
 
 @pytest.mark.parametrize(

@@ -181,3 +181,26 @@ def test_gimbal_bad_input():
         rp.plot_gimbal(np.zeros((2, 3)), "ZXZ", ax=fig.add_subplot(projection="3d"))
     with pytest.raises(TypeError):
         rp.plot_gimbal("ZXZ", "ZXZ")
+
+
+def _first_frame_size(html: str) -> tuple[int, int]:
+    import base64
+    import re
+
+    png = base64.b64decode(re.search(r"data:image/png;base64,([A-Za-z0-9+/=]+)", html)[1])
+    return int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+
+
+def test_stepper_animation_dpi_sets_the_frame_size():
+    # notebook 02 plays the stepper on a slide at dpi 120: 7.2 x 3.3 inches -> 864 x 396 pixels
+    small = rp.intrinsic_extrinsic_animation(ANGLES, "ZXZ", frames_per_step=1).data
+    large = rp.intrinsic_extrinsic_animation(ANGLES, "ZXZ", frames_per_step=1, dpi=120).data
+    assert _first_frame_size(small) == (576, 264)
+    assert _first_frame_size(large) == (864, 396)
+    assert 'data-frames="5"' in large
+
+
+@pytest.mark.parametrize("dpi", [0, 5, 1000, True, "120", float("nan")])
+def test_stepper_animation_bad_dpi(dpi):
+    with pytest.raises(ValueError, match="dpi"):
+        rp.intrinsic_extrinsic_animation(ANGLES, "ZXZ", frames_per_step=1, dpi=dpi)

@@ -6,21 +6,21 @@ r"""Exercises of the Euler-angles notebook (02): a checker per exercise.
   it, and says how they relate to rotlib's ranges (α, γ in [-π, π], β in [0, π]).
 * :func:`check_gimbal_lock_betas`: the values of the middle angle β at which a sequence locks.
 
-Every checker returns a :class:`~rotlib.exercises.CheckResult` (truthy when right) and raises
-``TypeError`` only for the wrong kind of input.
+Every checker returns a :class:`~rotlib.exercises.CheckResult` (truthy when right), also for an
+answer of the wrong kind (a string, NaN, symbols: a ✘ line saying what is expected); it raises
+only for wrong arguments of the exercise itself (``seq``, ``angles``, ``R``).
 """
 
 from __future__ import annotations
 
 import warnings
-from numbers import Real
 
 import numpy as np
 
 from .._conventions import AXES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES, parse_sequence
 from ..euler import GimbalLockWarning, euler_to_matrix, matrix_to_euler
 from ..matrices import is_rotation_matrix
-from ._check import NO_ANSWER, CheckResult, check_value
+from ._check import NO_ANSWER, CheckResult, check_value, checker, parse_numbers
 
 __all__ = ["check_euler_angles", "check_euler_matrix", "check_gimbal_lock_betas"]
 
@@ -69,6 +69,7 @@ def product_formula(seq: str) -> str:
     return " ".join(f"R_{AXES[sq.axes[n]]}({_NAMES[n]})" for n in sq.matrix_order)
 
 
+@checker
 def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> CheckResult:
     r"""Check a rotation matrix built for the Euler / Tait-Bryan angles `angles` of `seq`.
 
@@ -92,7 +93,7 @@ def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> Chec
     Raises
     ------
     TypeError
-        If `answer` is not numbers, or `seq` not a string.
+        If `seq` is not a string (the answer never raises).
 
     Examples
     --------
@@ -111,13 +112,11 @@ def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> Chec
         raise TypeError(f"angles must be three numbers (alpha, beta, gamma), got shape {ang.shape}")
     if answer is None:
         return NO_ANSWER
-    M = _numbers(answer, "your matrix", "a 3x3 matrix of numbers (numpy array or nested list)")
+    M = parse_numbers(answer, "your matrix", "a 3x3 matrix of numbers (numpy array or nested list)")
     expected = euler_to_matrix(ang, seq)
     what = f"your matrix for '{seq}'"
     if M.shape != (3, 3):
         return CheckResult(False, f"{what} has shape {M.shape}, expected a 3x3 matrix.")
-    if not np.all(np.isfinite(M)):
-        return CheckResult(False, f"{what} contains NaN or infinite entries.")
     tol = 1e-9
 
     def close(other: np.ndarray) -> bool:
@@ -178,6 +177,7 @@ def _fmt(ang: np.ndarray) -> str:
     return "(" + ", ".join(f"{x:.4f}" for x in np.round(ang, 4) + 0.0) + ")"
 
 
+@checker
 def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResult:
     r"""Check Euler / Tait-Bryan angles found for the rotation matrix `R`.
 
@@ -203,7 +203,7 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
     Raises
     ------
     TypeError
-        If `answer` is not numbers, or `seq` not a string.
+        If `seq` is not a string (the answer never raises).
     ValueError
         If `R` is not a rotation matrix.
 
@@ -225,13 +225,11 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
         raise ValueError("R must be a rotation matrix (R^T R = I and det R = +1)")
     if answer is None:
         return NO_ANSWER
-    ang = _numbers(answer, "your angles", "three angles (alpha, beta, gamma) in radians")
+    ang = parse_numbers(answer, "your angles", "three angles (alpha, beta, gamma) in radians")
     if ang.shape != (3,):
         return CheckResult(
             False, f"your angles have shape {ang.shape}: give three numbers (alpha, beta, gamma)."
         )
-    if not np.all(np.isfinite(ang)):
-        return CheckResult(False, "your angles contain NaN or infinite values.")
     tol = 1e-8
     M = euler_to_matrix(ang, seq)
     with warnings.catch_warnings():
@@ -304,6 +302,7 @@ def _name(x: float) -> str:
     return f"{x:.4f}"
 
 
+@checker
 def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
     r"""Check the values of the middle angle β at which the sequence `seq` is gimbal-locked.
 
@@ -321,12 +320,8 @@ def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
     CheckResult
         Correct if the set equals {0, π} (proper Euler: det J = ±sin β) or {-π/2, π/2}
         (Tait-Bryan: det J = ±cos β); otherwise it names the missing and the extra values, or
-        says that a value lies outside (-π, π] or looks like degrees.
-
-    Raises
-    ------
-    TypeError
-        If `answer` is not numbers (a string, symbols, ...).
+        says that a value lies outside (-π, π] or looks like degrees. An answer that is not
+        numbers (a string, symbols, ...) gets a ✘ line saying what is expected.
 
     Examples
     --------
@@ -340,18 +335,10 @@ def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
     sq = _sequence(seq)
     if answer is None:
         return NO_ANSWER
-    if isinstance(answer, Real) or (
-        hasattr(answer, "free_symbols")
-        and not hasattr(answer, "shape")
-        and not isinstance(answer, (list, tuple))
-    ):
-        answer = [answer]
     if isinstance(answer, (set, frozenset)):
         answer = list(answer)
-    values = _numbers(answer, "your β values", "a list of angles in radians, e.g. [0.1, 0.2]")
-    values = values.ravel()
-    if not np.all(np.isfinite(values)):
-        return CheckResult(False, "your β values contain NaN or infinite entries.")
+    expected = "a list of angles in radians, e.g. [0.1, 0.2]"
+    values = parse_numbers(answer, "your β values", expected).ravel()  # one number is a list too
     if np.any(np.abs(values) > 2 * np.pi + 1e-9):
         return CheckResult(
             False,

@@ -867,12 +867,17 @@ def intrinsic_extrinsic_stepper(angles: object = None, seq: str = "ZXZ") -> Expl
 
 
 def intrinsic_extrinsic_animation(
-    angles: object = None, seq: str = "ZXZ", frames_per_step: int = 3, fps: float = 3.0
+    angles: object = None,
+    seq: str = "ZXZ",
+    frames_per_step: int = 3,
+    fps: float = 3.0,
+    dpi: float = ANIMATION_DPI,
 ):
     r"""The stepper without a kernel: the three steps on both sides, turned gradually.
 
     ``3 * frames_per_step + 2`` frames: the start, each step in `frames_per_step` parts, and
-    the end held once more.
+    the end held once more. `dpi` sets the frames' resolution: the picture is 7.2 × 3.3 inches,
+    so 120 gives 864 × 396 pixels, large enough to read on a slide.
 
     Returns
     -------
@@ -886,11 +891,13 @@ def intrinsic_extrinsic_animation(
     >>> 'data-frames="5"' in html
     True
     """
+    if isinstance(dpi, bool) or not isinstance(dpi, (int, float)) or not 20 <= dpi <= 300:
+        raise ValueError(f"dpi must be a number in [20, 300], got {dpi!r}")
     ang = np.radians([50.0, 40.0, 35.0]) if angles is None else _one_triple(angles)
     m = _frame_count(frames_per_step, 1)
     steps = list(np.linspace(0.0, 3.0, 3 * m + 1)) + [3.0]
     states = [intrinsic_extrinsic_state(ang, seq, s) for s in steps]
-    return _animation(f"steps_{seq}", states, draw_intrinsic_extrinsic, (7.2, 3.3), fps)
+    return _animation(f"steps_{seq}", states, draw_intrinsic_extrinsic, (7.2, 3.3), fps, dpi)
 
 
 def intrinsic_extrinsic_frame_strip(angles: object = None, seq: str = "ZXZ", size: float = 2.2):
