@@ -78,12 +78,14 @@ def test_skew_wrong_shape_and_nan():
 
 
 def test_skew_type_errors():
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_cross_product_matrix("[[0, -3, -1]]", U)
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_cross_product_matrix([[0, "a", 1], [1, 2, 3], [1, 2, 3]], U)
-    with pytest.raises(TypeError, match="symbols"):
-        ex.check_cross_product_matrix(sp.Matrix(3, 3, sp.symbols("a:9")), U)
+    for bad, gave in (
+        ("[[0, -3, -1]]", "the string '[[0, -3, -1]]'"),
+        ([[0, "a", 1], [1, 2, 3], [1, 2, 3]], "a list of 3 items whose entry [0][1] is the string"),
+        (sp.Matrix(3, 3, sp.symbols("a:9")), "that still contains symbols (a0, a1, a2, a3, …)"),
+    ):
+        res = ex.check_cross_product_matrix(bad, U)
+        assert not res and res.message.startswith("Not an answer yet: give a 3x3 matrix of numbers")
+        assert gave in res.message
 
 
 # --- check_axis_angle_of_matrix ------------------------------------------------------------------
@@ -146,12 +148,16 @@ def test_axis_angle_bad_shapes():
 
 
 def test_axis_angle_type_errors():
-    with pytest.raises(TypeError, match="pair"):
-        ex.check_axis_angle_of_matrix(A, R)
-    with pytest.raises(TypeError, match="pair"):
-        ex.check_axis_angle_of_matrix("x, 2", R)
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_axis_angle_of_matrix(("x", TH), R)
+    for bad, gave in (
+        (A, "an array of shape (3,)"),
+        ("x, 2", "the string 'x, 2'"),
+        (("x", TH), "the string 'x'"),
+        ((A, np.nan), "the angle is NaN or infinite"),
+    ):
+        res = ex.check_axis_angle_of_matrix(bad, R)
+        assert not res and res.message.startswith("Not an answer yet:")
+        assert "a pair (axis, angle): a unit 3-vector and an angle in radians" in res.message
+        assert gave in res.message
 
 
 # --- check_rodrigues_by_hand ---------------------------------------------------------------------
@@ -202,10 +208,13 @@ def test_rodrigues_wrong_angle():
 
 def test_rodrigues_shape_and_type():
     assert "shape" in ex.check_rodrigues_by_hand([1.0, 2.0], V, AX, T).message
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_rodrigues_by_hand("3, 1, 2", V, AX, T)
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_rodrigues_by_hand({"x": 3}, V, AX, T)
+    for bad, gave in (("3, 1, 2", "the string '3, 1, 2'"), ({"x": 3}, "the dict {'x': 3}")):
+        res = ex.check_rodrigues_by_hand(bad, V, AX, T)
+        assert not res
+        assert (
+            res.message
+            == f"Not an answer yet: give three numbers, e.g. as a list; you gave {gave}."
+        )
 
 
 # --- diagnoses asked for in issue 9 --------------------------------------------------------------
@@ -302,8 +311,9 @@ def test_slerp_rounded_off_plane_not_unit_wrong_angle():
 def test_slerp_bad_input():
     assert "shape" in ex.check_slerp_vectors([1, 0], U_S, V_S, T_S).message
     assert "NaN" in ex.check_slerp_vectors([np.nan, 0, 0], U_S, V_S, T_S).message
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_slerp_vectors("0.87, 0.5, 0", U_S, V_S, T_S)
+    res = ex.check_slerp_vectors("0.87, 0.5, 0", U_S, V_S, T_S)
+    assert not res and res.message.startswith("Not an answer yet: give three numbers")
+    assert res.message.endswith("you gave the string '0.87, 0.5, 0'.")
     with pytest.raises(ValueError, match="parallel"):
         ex.check_slerp_vectors([1, 0, 0], U_S, [-2, 0, 0], T_S)
 
@@ -336,5 +346,6 @@ def test_composed_axis_diagnoses():
     res = ex.check_composed_axis_prediction([0, 0, 0], X, Y, QUARTER)
     assert not res and "zero vector" in res.message
     assert ex.check_composed_axis_prediction(None, X, Y, QUARTER) is NO_ANSWER
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_composed_axis_prediction("x + y", X, Y, QUARTER)
+    res = ex.check_composed_axis_prediction("x + y", X, Y, QUARTER)
+    assert not res and res.message.startswith("Not an answer yet: give three numbers")
+    assert res.message.endswith("you gave the string 'x + y'.")

@@ -6,7 +6,8 @@ r"""Exercises of the axis-angle notebook (04): a checker per exercise.
 * :func:`check_slerp_vectors`: the slerp of two unit vectors at one t;
 * :func:`check_composed_axis_prediction`: predict the axis of two turns in a row.
 
-Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong.
+Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong, also when
+the answer is not of the asked kind (a string, NaN, a wrong shape).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_matrix, matrix_to_axis_angle, rodrigues
 from ..matrices import skew
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import NO_ANSWER, CheckResult, as_numbers, checker, not_an_answer, parse_numbers
 
 __all__ = [
     "check_axis_angle_of_matrix",
@@ -29,6 +30,10 @@ __all__ = [
 _ATOL = 1e-9
 _CLOSE = 1e-2  # an answer this near the right one was rounded by hand: "round to more digits"
 _NAMES = ("x", "y", "z")
+
+
+_VECTOR = "three numbers, e.g. as a list"
+_PAIR = "a pair (axis, angle): a unit 3-vector and an angle in radians"
 
 
 def _array(x: object, what: str, shape: tuple[int, ...]) -> np.ndarray:
@@ -55,6 +60,7 @@ def _entry_formula(i: int, j: int) -> str:
     return f"{sign}u_{_NAMES[k]}"
 
 
+@checker
 def check_cross_product_matrix(answer: object, u: object) -> CheckResult:
     r"""Check a cross-product matrix :math:`[u]_\times`: :math:`[u]_\times v = u\times v`.
 
@@ -75,11 +81,9 @@ def check_cross_product_matrix(answer: object, u: object) -> CheckResult:
         raise ValueError(f"u must be one 3-vector, got shape {uu.shape}")
     if answer is None:
         return NO_ANSWER
-    A = _array(answer, "your matrix", (3, 3))
+    A = parse_numbers(answer, "your matrix", "a 3x3 matrix of numbers, e.g. a nested list")
     if A.shape != (3, 3):
         return CheckResult(False, f"[u]× is a 3x3 matrix; yours has shape {A.shape}.")
-    if not np.all(np.isfinite(A)):
-        return CheckResult(False, "your matrix contains NaN or infinite entries.")
     K = skew(uu)
     if np.allclose(A, K, atol=_ATOL, rtol=0):
         return CheckResult(True, "Correct: [u]× v = u × v for every v, and [u]×ᵀ = −[u]×.")
@@ -114,6 +118,7 @@ def _rotation_angle_between(A: np.ndarray, B: np.ndarray) -> float:
     return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
+@checker
 def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
     r"""Check an axis and an angle read off the rotation matrix R: is :math:`R(\theta, a) = R`?
 
@@ -137,12 +142,9 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
     if answer is None:
         return NO_ANSWER
     if not isinstance(answer, (tuple, list)) or len(answer) != 2:
-        raise TypeError(
-            "answer must be a pair (axis, angle): a unit 3-vector and an angle in "
-            f"radians, got {type(answer).__name__}"
-        )
-    axis = _array(answer[0], "the axis", (3,))
-    angle = _array(answer[1], "the angle", ())
+        raise not_an_answer(_PAIR, answer)
+    axis = parse_numbers(answer[0], "the axis", _PAIR)
+    angle = parse_numbers(answer[1], "the angle", _PAIR)
     if axis.shape == () and angle.shape == (3,):
         swapped = check_axis_angle_of_matrix((angle, axis), M)
         verdict = (
@@ -159,8 +161,6 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
         return CheckResult(False, f"The axis must be a 3-vector; yours has shape {axis.shape}.")
     if angle.shape != ():
         return CheckResult(False, f"The angle must be one number; yours has shape {angle.shape}.")
-    if not (np.all(np.isfinite(axis)) and np.isfinite(angle)):
-        return CheckResult(False, "The axis or the angle contains NaN or infinite values.")
     n = float(np.linalg.norm(axis))
     if abs(n - 1.0) > 1e-6:
         return CheckResult(
@@ -210,6 +210,7 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
     )
 
 
+@checker
 def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) -> CheckResult:
     r"""Check a vector rotated by hand with Rodrigues' formula.
 
@@ -237,11 +238,9 @@ def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) 
     expected = rodrigues(vv, aa, float(theta))
     if answer is None:
         return NO_ANSWER
-    w = _array(answer, "your vector", (3,))
+    w = parse_numbers(answer, "your vector", _VECTOR)
     if w.shape != (3,):
         return CheckResult(False, f"v' is a 3-vector; yours has shape {w.shape}.")
-    if not np.all(np.isfinite(w)):
-        return CheckResult(False, "your vector contains NaN or infinite entries.")
     tol = 1e-6
     if np.abs(w - expected).max() <= tol:
         return CheckResult(True, "Correct: that is R(θ, a) v.")
@@ -290,11 +289,9 @@ def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) 
 
 
 def _unit_answer(answer: object, what: str) -> np.ndarray | CheckResult:
-    w = _array(answer, what, (3,))
+    w = parse_numbers(answer, what, _VECTOR)
     if w.shape != (3,):
         return CheckResult(False, f"{what} is a 3-vector; yours has shape {w.shape}.")
-    if not np.all(np.isfinite(w)):
-        return CheckResult(False, f"{what} contains NaN or infinite entries.")
     return w
 
 
@@ -303,6 +300,7 @@ def _degrees_between(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.degrees(np.arctan2(np.linalg.norm(np.cross(x, y)), x @ y)))
 
 
+@checker
 def check_slerp_vectors(answer: object, u: object, v: object, t: float) -> CheckResult:
     r"""Check the slerp of two unit vectors, :math:`w = \frac{\sin(1-t)\theta}{\sin\theta}u +
     \frac{\sin t\theta}{\sin\theta}v` with :math:`\cos\theta = u\cdot v`.
@@ -403,6 +401,7 @@ def check_slerp_vectors(answer: object, u: object, v: object, t: float) -> Check
     )
 
 
+@checker
 def check_composed_axis_prediction(
     answer: object, first: object, second: object, angle: float
 ) -> CheckResult:

@@ -311,7 +311,7 @@ def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
     answer : list of numbers (radians), or a single number, or None
         All β in (-π, π] at which the first and third rotation axes line up. A value outside
         (-π, π], such as 3π/2 or -π, is not accepted: the message names its equivalent in the
-        interval. SymPy numbers such as ``sympy.pi / 2`` are accepted.
+        interval. Exact SymPy numbers (``sympy.pi``, ``sympy.Rational(1, 3)``) are accepted.
     seq : str
         One of :data:`rotlib.EULER_SEQUENCES`.
 
