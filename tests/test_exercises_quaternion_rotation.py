@@ -44,9 +44,18 @@ def test_turns_x_diagnoses(answer, words):
 
 def test_turns_x_other_alpha_and_bad_input():
     assert ex.check_quaternion_turns_x([0.5, np.sqrt(3) / 2, 0], alpha=np.pi / 6)
-    assert "shape" in ex.check_quaternion_turns_x([1, 0]).message
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_quaternion_turns_x("y")
+    assert ex.check_quaternion_turns_x([1, 0]).message == (
+        "Not an answer yet: give three numbers (x, y, z), e.g. as a list; you gave 2 numbers."
+    )
+    res = ex.check_quaternion_turns_x("y")
+    assert not res and res.message.startswith("Not an answer yet: give three numbers (x, y, z)")
+    assert res.message.endswith("you gave the string 'y'.")
+    res = ex.check_quaternion_turns_x([0, np.nan, 0])
+    assert (
+        not res
+        and "NaN or infinity in your vector" in res.message
+        and "three numbers" in res.message
+    )
 
 
 # --- check_quaternion_from_axis_angle ---------------------------------------------------------
@@ -104,9 +113,12 @@ def test_from_axis_angle_scalar_last():
 
 
 def test_from_axis_angle_bad_input():
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_quaternion_from_axis_angle("1/2, 1/2, 1/2, 1/2", AXIS, ANGLE)
-    assert "four numbers" in ex.check_quaternion_from_axis_angle([1, 0, 0], AXIS, ANGLE).message
+    res = ex.check_quaternion_from_axis_angle("1/2, 1/2, 1/2, 1/2", AXIS, ANGLE)
+    assert not res and res.message.startswith("Not an answer yet: give four numbers (s, x, y, z)")
+    assert res.message.endswith("you gave the string '1/2, 1/2, 1/2, 1/2'.")
+    res = ex.check_quaternion_from_axis_angle([1, 0, 0], AXIS, ANGLE)
+    assert not res and res.message.startswith("Not an answer yet: give four numbers (s, x, y, z)")
+    assert res.message.endswith("; you gave 3 numbers.")
     assert "zero quaternion" in ex.check_quaternion_from_axis_angle([0] * 4, AXIS, ANGLE).message
     with pytest.raises(ValueError, match="axis"):
         ex.check_quaternion_from_axis_angle(Q, [0, 0, 0], ANGLE)
@@ -146,7 +158,8 @@ def test_composed_diagnoses(answer, words):
 
 def test_composed_bad_input():
     assert "No answer yet" in ex.check_composed_quaternion(None, FIRST, THEN).message
-    with pytest.raises(TypeError, match="numbers"):
-        ex.check_composed_quaternion({"s": 0.5}, FIRST, THEN)
+    res = ex.check_composed_quaternion({"s": 0.5}, FIRST, THEN)
+    assert not res and res.message.startswith("Not an answer yet: give four numbers (s, x, y, z)")
+    assert res.message.endswith("you gave the dict {'s': 0.5}.")
     with pytest.raises(ValueError, match="quaternions"):
         ex.check_composed_quaternion([1, 0, 0, 0], [1, 0, 0], THEN)

@@ -5,7 +5,8 @@ r"""Exercises of notebook 06 (rotation by quaternions): a checker per exercise.
 * :func:`check_quaternion_from_axis_angle`: write the quaternion of a rotation R(θ, a);
 * :func:`check_composed_quaternion`: one quaternion for "first q, then q'" (it is q'q).
 
-Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong.
+Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is wrong, also when
+the answer is not numbers of the asked shape (a string, NaN, three numbers for a quaternion).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..quaternion import Quaternion
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import NO_ANSWER, CheckResult, as_numbers, checker, parse_numbers
 
 __all__ = [
     "check_composed_quaternion",
@@ -26,7 +27,7 @@ _CLOSE = 1e-3  # "close: round to more digits"
 
 
 def _array(x: object, what: str, shape: tuple[int, ...]) -> np.ndarray:
-    """`x` as a float array; TypeError when it is not numbers at all."""
+    """An argument of the exercise as a float array; TypeError when it is not numbers at all."""
     return as_numbers(x, what, f"numbers (a list or array of shape {shape})")
 
 
@@ -51,13 +52,7 @@ def _describe(q: np.ndarray) -> str:
 
 
 def _quaternion_answer(answer: object) -> np.ndarray | CheckResult:
-    q = _array(answer, "your quaternion", (4,))
-    if q.shape != (4,):
-        return CheckResult(
-            False, f"A quaternion is four numbers (s, x, y, z); yours has shape {q.shape}."
-        )
-    if not np.all(np.isfinite(q)):
-        return CheckResult(False, "Your quaternion contains NaN or infinite entries.")
+    q = parse_numbers(answer, "your quaternion", "four numbers (s, x, y, z), e.g. as a list", (4,))
     if not q.any():
         return CheckResult(
             False, "The zero quaternion is no rotation: a unit quaternion has |q| = 1."
@@ -65,6 +60,7 @@ def _quaternion_answer(answer: object) -> np.ndarray | CheckResult:
     return q
 
 
+@checker
 def check_quaternion_turns_x(answer: object, alpha: float = np.pi / 4) -> CheckResult:
     r"""Check a prediction: the image of x under :math:`q = (\cos\alpha, \sin\alpha\,z)`.
 
@@ -81,11 +77,6 @@ def check_quaternion_turns_x(answer: object, alpha: float = np.pi / 4) -> CheckR
         Recognises x turned by α instead of 2α (the half angle forgotten), the turn in the
         wrong direction (about −z), both at once, a change of length and a z component.
 
-    Raises
-    ------
-    TypeError
-        If the answer is not numbers.
-
     Examples
     --------
     >>> from rotlib import exercises as ex
@@ -96,11 +87,7 @@ def check_quaternion_turns_x(answer: object, alpha: float = np.pi / 4) -> CheckR
     """
     if answer is None:
         return NO_ANSWER
-    w = _array(answer, "your vector", (3,))
-    if w.shape != (3,):
-        return CheckResult(False, f"The image of x is a 3-vector; yours has shape {w.shape}.")
-    if not np.all(np.isfinite(w)):
-        return CheckResult(False, "Your vector contains NaN or infinite entries.")
+    w = parse_numbers(answer, "your vector", "three numbers (x, y, z), e.g. as a list", (3,))
     al = float(alpha)
     deg_a, deg_2a = np.degrees(al), np.degrees(2 * al)
 
@@ -162,6 +149,7 @@ def check_quaternion_turns_x(answer: object, alpha: float = np.pi / 4) -> CheckR
     )
 
 
+@checker
 def check_quaternion_from_axis_angle(answer: object, axis: object, angle: float) -> CheckResult:
     r"""Check the quaternion of R(θ, a), which is :math:`(\cos\frac\theta2, \sin\frac\theta2\,a)`.
 
@@ -180,11 +168,6 @@ def check_quaternion_from_axis_angle(answer: object, axis: object, angle: float)
         −q is accepted (the same rotation) with a remark. Recognises θ used instead of θ/2, an
         axis that was not normalised, degrees taken as radians, the rotation by −θ (the
         conjugate), the scalar written last, a rounded answer and a quaternion that is not unit.
-
-    Raises
-    ------
-    TypeError
-        If the answer is not numbers.
 
     Examples
     --------
@@ -273,6 +256,7 @@ def check_quaternion_from_axis_angle(answer: object, axis: object, angle: float)
     )
 
 
+@checker
 def check_composed_quaternion(answer: object, first: object, then: object) -> CheckResult:
     r"""Check one quaternion for "rotate by `first` (q), then by `then` (q')": it is q'q.
 
@@ -288,11 +272,6 @@ def check_composed_quaternion(answer: object, first: object, then: object) -> Ch
     CheckResult
         ±q'q is right (−q'q with a remark). Recognises the reversed product qq', the sum
         q + q' (or its normalisation), a rounded answer and a quaternion that is not unit.
-
-    Raises
-    ------
-    TypeError
-        If the answer is not numbers.
 
     Examples
     --------

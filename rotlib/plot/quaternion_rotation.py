@@ -6,7 +6,8 @@ r"""Figures for notebook 06 (rotation by quaternions).
 * :func:`quaternion_from_trace` and :func:`plot_quaternion_from_matrix_error`: the naive
   trace formula :math:`s = \frac12\sqrt{1 + \operatorname{tr}R}`,
   :math:`u = (R - R^T)^\vee / (4s)` and how it loses accuracy near 180°, against
-  :meth:`rotlib.Quaternion.from_matrix` (the largest-component branch method).
+  :meth:`rotlib.Quaternion.from_matrix` (Markley's branch: the row of the 4x4 matrix
+  :math:`K = 4qq^T` with the largest diagonal entry).
 """
 
 from __future__ import annotations
@@ -219,7 +220,8 @@ def plot_double_cover(n: int = 721):
 
 def quaternion_from_trace(R) -> np.ndarray:
     r"""The naive conversion: :math:`s = \frac12\sqrt{1 + \operatorname{tr}R}`,
-    :math:`u = (R_{32} - R_{23},\ R_{13} - R_{31},\ R_{21} - R_{12}) / (4s)`.
+    :math:`u = (R_{21} - R_{12},\ R_{02} - R_{20},\ R_{10} - R_{01}) / (4s)` (entries counted
+    from 0).
 
     Exact for exact input when :math:`s > 0`; it divides by s, so near 180° (s → 0) every
     rounding error of R is blown up by 1/s, and at 180° it returns NaN. Kept to show why
