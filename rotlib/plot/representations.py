@@ -347,6 +347,7 @@ def plot_breaking_points(n: int = 361):
     axes[1].plot(theta, angle, color=_color("axis"), lw=2, label="angle returned")
     axes[1].plot(theta, axis_dot, color="k", lw=1.5, ls="--", label="axis · a")
     axes[1].set_xlabel("θ (rad)")
+    axes[1].set_ylabel("angle returned (rad), axis · a")
     axes[1].set_title("axis-angle: flips at π", fontsize=10)
     axes[1].legend(fontsize=8, loc="lower left")
 
