@@ -1,8 +1,10 @@
 r"""Figures for the Tait-Bryan notebook (03): yaw, pitch, roll; the line of nodes; gimbal lock.
 
-The gimbal lock is drawn twice: as a gimbal whose rings become coplanar
-(:func:`plot_gimbal_lock`) and as the smallest singular value of the gimbal map of notebook 02
-against the middle angle (:func:`gimbal_map`, :func:`plot_gimbal_singular_values`).
+The gimbal lock is drawn as a gimbal whose rings become coplanar (:func:`plot_gimbal_lock`,
+notebook 03). How close a pose is to it, the smallest singular value of notebook 02's gimbal
+map against the middle angle, is 02's material: :func:`gimbal_map` feeds the explorer's readout
+(:mod:`rotlib.plot.demos`), and :func:`plot_gimbal_singular_values` draws that curve (no
+notebook shows it at present).
 
 Conventions as everywhere in rotlib: active rotations, column vectors, x / i red, y / j green,
 z / k blue. A Tait-Bryan sequence is an intrinsic string such as ``'ZYX'`` with angles
