@@ -80,6 +80,16 @@ def test_plot_scheme_speeds_draws_one_curve_per_scheme():
     assert np.allclose(lines[5].get_ydata(), _angle(Q0.array, Q1.array))
 
 
+def test_plot_scheme_speeds_draws_only_the_schemes_asked_for():
+    ax, (_, w) = rp.plot_scheme_speeds(Q0, Q1, n=51, schemes=("slerp", "nlerp"))
+    assert list(w) == ["slerp", "nlerp"]
+    assert [line.get_label() for line in ax.get_lines()[:2]] == ["slerp", "nlerp"]
+    assert len(ax.get_lines()) == 3  # the two curves and the line of the total angle
+    for bad in (["slurp"], "slerp", []):
+        with pytest.raises(ValueError, match="schemes"):
+            rp.plot_scheme_speeds(Q0, Q1, schemes=bad)
+
+
 def test_body_axis_travel_dots_are_the_rotated_x_axis():
     ax, drawn = rp.plot_body_axis_travel(Q0, Q1, n=5)
     t = np.linspace(0, 1, 5)

@@ -59,6 +59,19 @@ def _count(n: object, least: int) -> int:
     return int(n)
 
 
+def _scheme_names(schemes) -> list:
+    """The scheme names asked for (default all five), each a key of the styles."""
+    if isinstance(schemes, str):
+        raise ValueError(f"schemes must be a sequence of scheme names, got the string {schemes!r}")
+    names = list(INTERPOLATION_SCHEME_STYLES) if schemes is None else list(schemes)
+    unknown = [s for s in names if s not in INTERPOLATION_SCHEME_STYLES]
+    if unknown or not names:
+        raise ValueError(
+            f"unknown schemes {unknown or names}; choose from {list(INTERPOLATION_SCHEME_STYLES)}"
+        )
+    return names
+
+
 def interpolation_scheme_paths(q0: Quaternion, q1: Quaternion, t: object) -> dict:
     r"""Five interpolations from the rotation :math:`q_0` to :math:`q_1`, as quaternion batches.
 
@@ -133,12 +146,22 @@ def scheme_angular_speeds(q0: Quaternion, q1: Quaternion, n: int = 201):
     return 0.5 * (t[1:] + t[:-1]), speeds
 
 
-def plot_scheme_speeds(q0: Quaternion, q1: Quaternion, n: int = 201, ax=None):
+def plot_scheme_speeds(q0: Quaternion, q1: Quaternion, n: int = 201, ax=None, schemes=None):
     """Plot :func:`scheme_angular_speeds`: one curve per scheme over t.
+
+    Parameters
+    ----------
+    q0, q1 : Quaternion
+    n : int, default 201
+        Samples of t.
+    ax : matplotlib Axes, optional
+    schemes : sequence of str, optional
+        Keys of :data:`INTERPOLATION_SCHEME_STYLES` to draw; default all five.
 
     Returns
     -------
     ax, (t_mid, speeds)
+        ``speeds`` holds the schemes drawn.
 
     Examples
     --------
@@ -148,8 +171,14 @@ def plot_scheme_speeds(q0: Quaternion, q1: Quaternion, n: int = 201, ax=None):
     >>> ax, (t, w) = rp.plot_scheme_speeds(rl.Quaternion.identity(), q1, n=21)
     >>> len(ax.get_lines())  # five schemes and the line of the total angle
     6
+    >>> ax, (t, w) = rp.plot_scheme_speeds(rl.Quaternion.identity(), q1, n=21,
+    ...                                    schemes=("slerp", "nlerp"))
+    >>> sorted(w)
+    ['nlerp', 'slerp']
     """
-    t_mid, speeds = scheme_angular_speeds(q0, q1, n)
+    names = _scheme_names(schemes)
+    t_mid, every = scheme_angular_speeds(q0, q1, n)
+    speeds = {name: every[name] for name in names}
     if ax is None:
         _, ax = plt.subplots(figsize=(8.0, 3.8), layout="constrained")
     for name, w in speeds.items():
@@ -228,12 +257,7 @@ def plot_body_axis_travel(
     n = _count(n, 2)
     if body_axis not in (0, 1, 2):
         raise ValueError(f"body_axis must be 0 (x), 1 (y) or 2 (z), got {body_axis!r}")
-    names = list(INTERPOLATION_SCHEME_STYLES) if schemes is None else list(schemes)
-    unknown = [s for s in names if s not in INTERPOLATION_SCHEME_STYLES]
-    if unknown:
-        raise ValueError(
-            f"unknown schemes {unknown}; choose from {list(INTERPOLATION_SCHEME_STYLES)}"
-        )
+    names = _scheme_names(schemes)
     e = np.eye(3)[body_axis]
     dots = interpolation_scheme_paths(q0, q1, np.linspace(0.0, 1.0, n))
     fine = interpolation_scheme_paths(q0, q1, np.linspace(0.0, 1.0, 161))
