@@ -77,8 +77,13 @@ def test_q_dot_other_wrong_answer_reports_the_tangency():
 
 def test_q_dot_wrong_shape_and_bad_input():
     assert "four numbers" in ex.check_q_dot_at_start([0, 0, 1], Q0, OMEGA).message
-    with pytest.raises(TypeError, match=r"rotlib\.Quaternion or four numbers"):
-        ex.check_q_dot_at_start("0, 0, 0.7, 0.7", Q0, OMEGA)
+    res = ex.check_q_dot_at_start("0, 0, 0.7, 0.7", Q0, OMEGA)
+    assert not res
+    assert res.message == (
+        "Not an answer yet: give a rotlib.Quaternion or four numbers (s, x, y, z); "
+        "you gave the string '0, 0, 0.7, 0.7'."
+    )
+    assert "NaN" in ex.check_q_dot_at_start([0, 0, np.nan, 0], Q0, OMEGA).message
 
 
 # --- check_spin_prediction -------------------------------------------------------------------
@@ -130,8 +135,9 @@ def test_spin_other_axis_and_bad_input():
     assert spin(answer=[-1, 0, 0], axis=1)
     assert not spin(answer=[0, 0, 0])
     assert "zero vector" in spin(answer=[0, 0, 0]).message
-    with pytest.raises(TypeError, match="three numbers"):
-        spin(answer="up")
+    res = spin(answer="up")
+    assert not res and res.message.startswith("Not an answer yet: give three numbers")
+    assert res.message.endswith("you gave the string 'up'.")
     with pytest.raises(TypeError, match="number of seconds"):
         ex.check_spin_prediction([0, 0, 1], Q0, OMEGA, t="pi/4")
     with pytest.raises(ValueError, match="axis must be"):
@@ -179,7 +185,8 @@ def test_integrators_the_claims_are_true():
 
 
 def test_integrators_bad_input():
-    with pytest.raises(TypeError, match="set of letters"):
-        ex.check_unit_keeping_integrators("BD")
-    with pytest.raises(TypeError, match="letters 'A'-'D'"):
-        ex.check_unit_keeping_integrators({1, 2})
+    expected = "Not an answer yet: give a set of letters 'A'-'D', e.g. {'A', 'C'}; you gave "
+    res = ex.check_unit_keeping_integrators("BD")
+    assert not res and res.message == expected + "the string 'BD'."
+    res = ex.check_unit_keeping_integrators({1, 2})
+    assert not res and res.message == expected + "the set {1, 2}, one of them the number 1."

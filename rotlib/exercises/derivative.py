@@ -14,7 +14,15 @@ from __future__ import annotations
 import numpy as np
 
 from ..quaternion import Quaternion
-from ._check import NO_ANSWER, CheckResult, as_numbers
+from ._check import (
+    NO_ANSWER,
+    CheckResult,
+    as_numbers,
+    checker,
+    describe,
+    not_an_answer,
+    parse_numbers,
+)
 
 __all__ = [
     "INTEGRATOR_CHOICES",
@@ -28,15 +36,14 @@ _ATOL = 1e-9
 
 def _quaternion_answer(answer: object) -> np.ndarray:
     """A quaternion answer (a rotlib.Quaternion or four numbers) as an array (4,)."""
-    if isinstance(answer, Quaternion):
-        return answer.array
-    return as_numbers(answer, "your q̇", "a rotlib.Quaternion or four numbers (s, x, y, z)")
+    return parse_numbers(answer, "your q̇", "a rotlib.Quaternion or four numbers (s, x, y, z)")
 
 
 def _product(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return (Quaternion.from_array(p) * Quaternion.from_array(q)).array
 
 
+@checker
 def check_q_dot_at_start(answer: object, q0: object, omega: object) -> CheckResult:
     r"""Check :math:`\dot q(0) = \frac12\,(0, \omega)\,q_0` (ω in world coordinates).
 
@@ -73,8 +80,6 @@ def check_q_dot_at_start(answer: object, q0: object, omega: object) -> CheckResu
         return CheckResult(
             False, f"q̇ is a quaternion, four numbers (s, x, y, z); yours has shape {a.shape}."
         )
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, "your q̇ contains NaN or infinite entries.")
     wq = np.concatenate([[0.0], w])
     right = 0.5 * _product(wq, q)
     body = 0.5 * _product(q, wq)
@@ -122,11 +127,9 @@ def check_q_dot_at_start(answer: object, q0: object, omega: object) -> CheckResu
 
 
 def _unit_vector_answer(answer: object) -> np.ndarray | CheckResult:
-    a = as_numbers(answer, "your direction", "three numbers (a direction, e.g. [0, 1, 0])")
+    a = parse_numbers(answer, "your direction", "three numbers (a direction, e.g. [0, 1, 0])")
     if a.shape != (3,):
         return CheckResult(False, f"A direction is three numbers; yours has shape {a.shape}.")
-    if not np.all(np.isfinite(a)):
-        return CheckResult(False, "your direction contains NaN or infinite entries.")
     n = float(np.linalg.norm(a))
     if n < 1e-12:
         return CheckResult(False, "The zero vector points nowhere: give a direction.")
@@ -137,6 +140,7 @@ def _angle(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.arccos(np.clip(a @ b, -1.0, 1.0)))
 
 
+@checker
 def check_spin_prediction(
     answer: object, q0: object, omega_body: object, t: float, axis: int = 0
 ) -> CheckResult:
@@ -260,6 +264,7 @@ _WHY = {
 }
 
 
+@checker
 def check_unit_keeping_integrators(answer: object) -> CheckResult:
     r"""Which integrators keep :math:`|q| = 1` exactly (up to rounding)? Letters A-D.
 
@@ -281,14 +286,13 @@ def check_unit_keeping_integrators(answer: object) -> CheckResult:
     """
     if answer is None:
         return NO_ANSWER
+    expected = "a set of letters 'A'-'D', e.g. {'A', 'C'}"
     if isinstance(answer, (str, bytes)) or not isinstance(answer, (set, frozenset, list, tuple)):
-        raise TypeError(
-            f"answer must be a set of letters, e.g. {{'A', 'C'}}, got {type(answer).__name__}"
-        )
+        raise not_an_answer(expected, answer)
     letters = set()
     for x in answer:
         if not isinstance(x, str):
-            raise TypeError(f"answer must contain letters 'A'-'D', got {x!r}")
+            raise not_an_answer(expected, answer, f"{describe(answer)}, one of them {describe(x)}")
         letters.add(x.strip().upper())
     unknown = sorted(letters - set(INTEGRATOR_CHOICES))
     if unknown:

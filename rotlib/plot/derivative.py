@@ -1,6 +1,6 @@
 r"""Figures for notebook 08 (the quaternion derivative).
 
-* :func:`spinning_frame_data` / :func:`plot_spinning_frame`: the lecture's missing picture, a
+* :func:`spinning_frame_data` / :func:`plot_spinning_frame`: the frame of the lecture's example, a
   frame spinning at a constant angular velocity ω: its axes at a few times, the circles their
   tips run on about :math:`\hat\omega`, and the tip velocities :math:`\omega\times e`;
 * :func:`derivative_integration_errors` / :func:`plot_integration_errors`: the error of the
