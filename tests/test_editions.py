@@ -275,3 +275,51 @@ def test_the_readme_table_gives_each_notebooks_summary_and_minutes():
         info = ed.course_info(json.loads(path.read_text()), path.name)
         (row,) = [line for line in start.splitlines() if f"(notebooks/{path.name})" in line]
         assert row.endswith(f"| {info['summary']} | {info['minutes']} |"), row
+
+
+# --- one lesson per notebook (the timetable) ----------------------------------------------------
+
+MAX_MAIN_SLIDES = 30
+
+
+def main_path_slides(found: list[dict]) -> int:
+    """Slides and subslides before the appendix (the first cell always opens one)."""
+    main = [c for c in found if not ed.is_appendix(c)]
+    kinds = [ed.slide_type(c) for c in main[1:]]
+    return 1 + sum(k in ("slide", "subslide") for k in kinds)
+
+
+@pytest.mark.parametrize("path", SOURCES[1:], ids=lambda p: p.name)
+def test_each_lesson_fits_a_lecture_and_says_so_in_its_first_cell(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    found = nb["cells"]
+    slides = main_path_slides(found)
+    assert slides <= MAX_MAIN_SLIDES, f"{slides} slides before the appendix (at most 30)"
+    minutes = ed.course_info(nb, path.name)["minutes"]
+    first = source(found[0])
+    assert re.search(rf"\b{minutes}\s*min", first), f"the first cell does not say {minutes} min"
+    assert re.search(r"(?i)assumes|you need|before this", first), "no word on what it assumes"
+    goals = re.findall(r"(?m)^\s*(?:[-*]|\d\.)\s+\S", first)
+    assert len(goals) >= 2, "the first cell lists no learning goals"
+    appendix = [c for c in found if ed.is_appendix(c)]
+    if appendix:
+        assert appendix[0]["cell_type"] == "markdown"
+        assert source(appendix[0]).startswith("## Going further"), source(appendix[0])[:80]
+
+
+def test_main_path_slides_stop_at_the_appendix():
+    nb = _tiny()
+    for cell in nb["cells"]:
+        cell["metadata"]["slideshow"]["slide_type"] = "subslide"
+    assert main_path_slides(nb["cells"]) == 6  # the appendix cell does not count
+
+
+def test_the_teaching_plan_in_00_gives_each_lessons_minutes_and_slides():
+    index = cells(ROOT / "notebooks" / "00_index.ipynb")
+    (plan,) = [source(c) for c in index if source(c).startswith("## Teaching plan")]
+    for path in SOURCES[1:]:
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        minutes = ed.course_info(nb, path.name)["minutes"]
+        (row,) = [line for line in plan.splitlines() if f"]({path.name})" in line]
+        cols = [c.strip() for c in row.strip("|").split("|")]
+        assert cols[2:4] == [str(minutes), str(main_path_slides(nb["cells"]))], row
