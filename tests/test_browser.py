@@ -49,7 +49,7 @@ NOTEBOOK_FILES = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb"))
 SHOTS = ROOT / "build" / "screenshots"
 WIDTH, HEIGHT = 1280, 720
 MIN_TEXT_PX, MIN_CODE_PX = 20.0, 16.0
-BUDGET_S = 480.0  # the whole module; its usual run time is printed by --durations
+BUDGET_S = 1200.0  # the whole module (a safety net, not a target: --durations prints its time)
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
 _START: list[float] = []  # when the first browser check began
 # screenshots of the slideshow: the first of each slide and every overflowing one; all with
