@@ -104,31 +104,31 @@ def test_environment_yml_pins_one_python_version_for_binder():
     assert required == ">=3.11" and minor >= 11
 
 
-WORKFLOW = ROOT / ".github" / "workflows" / "ci.yml"
-
-
-def test_github_workflow_is_valid_and_runs_the_ci_script_on_push_and_pull_request():
+def linted_workflow(path):
+    """A GitHub workflow validated offline against GitHub's schema (check-jsonschema ships it):
+    the parsed file and its triggers."""
     import subprocess
     import sys
 
     import yaml
 
     lint = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "check_jsonschema",
-            "--builtin-schema",
-            "vendor.github-workflows",
-            str(WORKFLOW),
-        ],
+        [sys.executable, "-m", "check_jsonschema", "--builtin-schema", "vendor.github-workflows"]
+        + [str(path)],
         capture_output=True,
         text=True,
         timeout=120,
     )
     assert lint.returncode == 0, lint.stdout + lint.stderr
-    flow = yaml.safe_load(WORKFLOW.read_text())
-    triggers = flow.get("on", flow.get(True))  # YAML 1.1 reads a bare `on` as True
+    flow = yaml.safe_load(path.read_text())
+    return flow, flow.get("on", flow.get(True))  # YAML 1.1 reads a bare `on` as True
+
+
+WORKFLOW = ROOT / ".github" / "workflows" / "ci.yml"
+
+
+def test_github_workflow_is_valid_and_runs_the_ci_script_on_push_and_pull_request():
+    flow, triggers = linted_workflow(WORKFLOW)
     assert {"push", "pull_request"} <= set(triggers)
     (job,) = flow["jobs"].values()
     runs = [step.get("run", "") for step in job["steps"]]
@@ -140,27 +140,7 @@ PAGES = ROOT / ".github" / "workflows" / "pages.yml"
 
 
 def test_pages_workflow_is_valid_and_publishes_the_site_from_main():
-    import subprocess
-    import sys
-
-    import yaml
-
-    lint = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "check_jsonschema",
-            "--builtin-schema",
-            "vendor.github-workflows",
-            str(PAGES),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert lint.returncode == 0, lint.stdout + lint.stderr
-    flow = yaml.safe_load(PAGES.read_text())
-    triggers = flow.get("on", flow.get(True))  # YAML 1.1 reads a bare `on` as True
+    flow, triggers = linted_workflow(PAGES)
     assert triggers["push"]["branches"] == ["main"]
     build, deploy = flow["jobs"]["build"], flow["jobs"]["deploy"]
     run = " ".join(step.get("run", "") for step in build["steps"])
