@@ -121,10 +121,133 @@ SLIDESHOW_SETTLED = r"""
 }
 """
 
-# The present slide of RISE with all its fragments shown: how far its content reaches, and the
-# smallest body-text and code font sizes on it.
-MEASURE_SLIDE = r"""
+# What a reader sees of one slide, and where it lies: the boxes of the text itself (the client
+# rects of a Range over every visible text node, word by word where a node reaches out), of
+# images, canvases and SVG, and of typeset mathematics (the drawn math inside mjx-container or
+# MathJax 2's span, not the full-width display block around it), each cut to what its overflow
+# boxes (scrolled outputs, editors, overflow: hidden) let show, compared with `frame` (the slide
+# in the viewport). Text the slideshow hides (display: none, visibility: hidden, speaker notes) is
+# left out; text scrolled or clipped out of sight counts as cut off, on the side where it went.
+# Returns the worst overflow in px on each side and the worst few items (px, side, the text).
+FIT = r"""
+(sec, frame) => {
+  const MATH = 'mjx-container, .MathJax, .MathJax_Display, .MathJax_SVG, .MathJax_SVG_Display, .MathJax_CHTML, .MathJax_Preview, .MJX_Assistive_MathML, mjx-assistive-mml, script';
+  const clips = new Map();
+  // the part of the frame in which el's content can be seen: the frame cut by el and its
+  // ancestors' padding boxes wherever overflow is not visible (per axis)
+  const clipOf = el => {
+    if (!el || el === document.documentElement || el === document.body) return frame;
+    if (clips.has(el)) return clips.get(el);
+    const up = clipOf(el.parentElement);
+    const s = getComputedStyle(el);
+    let c = up;
+    if (s.overflowX !== 'visible' || s.overflowY !== 'visible') {
+      const r = el.getBoundingClientRect();
+      const sx = el.offsetWidth ? r.width / el.offsetWidth : 1;  // a scaled deck (reveal.js)
+      const sy = el.offsetHeight ? r.height / el.offsetHeight : 1;
+      const left = r.left + el.clientLeft * sx, top = r.top + el.clientTop * sy;
+      c = {...up};
+      if (s.overflowX !== 'visible') {
+        c.left = Math.max(up.left, left); c.right = Math.min(up.right, left + el.clientWidth * sx);
+      }
+      if (s.overflowY !== 'visible') {
+        c.top = Math.max(up.top, top); c.bottom = Math.min(up.bottom, top + el.clientHeight * sy);
+      }
+    }
+    clips.set(el, c);
+    return c;
+  };
+  const hidden = el => !el || el.closest('aside.notes') ||
+    !el.checkVisibility({visibilityProperty: true, contentVisibilityAuto: true});
+  // how far a rect reaches out of what can be seen, and on which side
+  const out = (r, c) => {
+    const sides = [['left', c.left - r.left], ['right', r.right - c.right],
+                   ['top', c.top - r.top], ['bottom', r.bottom - c.bottom]];
+    return sides.reduce((a, b) => (b[1] > a[1] ? b : a));
+  };
+  const worst = {left: 0, right: 0, top: 0, bottom: 0};
+  const items = [];
+  const note = (px, side, text) => {
+    if (px <= 0) return;
+    worst[side] = Math.max(worst[side], px);
+    items.push({px: Math.round(px), side, text: text.replace(/\s+/g, ' ').trim().slice(0, 60)});
+  };
+  const range = document.createRange();
+  const walker = document.createTreeWalker(sec, NodeFilter.SHOW_TEXT);
+  let texts = 0;
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const el = n.parentElement;
+    if (!n.data.trim() || !el || el.closest(MATH) || hidden(el)) continue;
+    texts += 1;
+    const c = clipOf(el);
+    range.selectNodeContents(n);
+    const whole = Array.from(range.getClientRects()).filter(r => r.width > 0 && r.height > 0);
+    if (!whole.some(r => out(r, c)[1] > 0.5)) continue;
+    // it reaches out: word by word (spaces hang past a line's end and show nothing)
+    let px = 0, side = 'right', at = -1;
+    for (const m of n.data.matchAll(/\S+/g)) {
+      range.setStart(n, m.index); range.setEnd(n, m.index + m[0].length);
+      for (const r of range.getClientRects()) {
+        if (!(r.width > 0 && r.height > 0)) continue;
+        const [s, o] = out(r, c);
+        if (o <= 0.5) continue;
+        if (at < 0) at = m.index;
+        if (o > px) { px = o; side = s; }
+      }
+    }
+    if (at < 0) continue;
+    // the text from the start of its line (at most 24 characters before the first word cut off)
+    const from = Math.max(n.data.lastIndexOf('\n', at) + 1, at - 24);
+    const before = n.data.slice(0, from).trim() ? '…' : '';
+    note(px, side, before + n.data.slice(from));
+  }
+  // a formula's TeX (MathJax 2: the script beside it; MathJax 3: its math item), else the text
+  // before it in its cell
+  const items3 = ((window.MathJax || {}).startup || {}).document;
+  const texOf = m => {
+    const after = (m.parentElement.closest('.MathJax_Display') || m).nextElementSibling;
+    if (after && after.matches('script[type^="math/tex"]')) return after.textContent;
+    if (items3 && items3.math) for (const it of items3.math) if (it.typesetRoot === m) return it.math;
+    const cell = m.closest('.jp-Cell') || sec, r = document.createRange();
+    r.setStart(cell, 0); r.setEndBefore(m);
+    return 'after "' + r.toString().replace(/\s+/g, ' ').trim().slice(-40) + '"';
+  };
+  // pictures and mathematics: their boxes (mathematics: the drawn formula)
+  const boxes = [];
+  for (const el of sec.querySelectorAll('img, canvas, video, iframe, svg')) {
+    if (el.closest(MATH) || (el.tagName.toLowerCase() === 'svg' && el.parentElement.closest('svg'))) continue;
+    boxes.push([el, el.getAttribute('alt') || `<${el.tagName.toLowerCase()}>`]);
+  }
+  for (const m of sec.querySelectorAll('mjx-container, .MathJax, .MathJax_SVG, .MathJax_CHTML')) {
+    if (m.parentElement.closest('mjx-container, .MathJax, .MathJax_SVG, .MathJax_CHTML')) continue;
+    const drawn = m.querySelector(':scope > mjx-math, :scope > svg, span.math, :scope > nobr') || m;
+    boxes.push([drawn, 'math: ' + texOf(m)]);
+  }
+  for (const [el, label] of boxes) {
+    if (hidden(el)) continue;
+    const r = el.getBoundingClientRect();
+    if (!(r.width > 0 && r.height > 0)) continue;
+    const [side, px] = out(r, clipOf(el.parentElement));
+    note(px, side, label);
+  }
+  items.sort((a, b) => b.px - a.px);
+  const round = x => Math.round(x * 10) / 10;
+  return {
+    left: round(worst.left), right: round(worst.right), top: round(worst.top), bottom: round(worst.bottom),
+    over: round(Math.max(worst.left, worst.right, worst.top, worst.bottom)),
+    items: items.slice(0, 5), texts, boxes: boxes.length,
+  };
+}
+"""
+
+# The present slide of RISE with all its fragments shown: what a reader sees of it and where
+# (FIT, against the viewport), and the smallest body-text and code font sizes on it.
+MEASURE_SLIDE = (
+    r"""
 (target) => {
+  const fit = """
+    + FIT
+    + r""";
   const [h, v] = target;
   const sec = document.querySelector(`.reveal .slides > section:nth-of-type(${h + 1}) > section:nth-of-type(${v + 1})`);
   if (!sec || !sec.classList.contains('present')) {
@@ -134,14 +257,8 @@ MEASURE_SLIDE = r"""
   }
   sec.querySelectorAll('.fragment').forEach(f => f.classList.add('visible'));
   const vh = window.innerHeight, vw = window.innerWidth;
-  let top = Infinity, bottom = -Infinity, right = -Infinity;
   const cells = Array.from(sec.querySelectorAll('.jp-Cell'))
     .filter(c => !c.closest('aside.notes') && !c.classList.contains('reveal-skip'));
-  for (const c of cells) {
-    const r = c.getBoundingClientRect();
-    if (r.height === 0) continue;
-    top = Math.min(top, r.top); bottom = Math.max(bottom, r.bottom); right = Math.max(right, r.right);
-  }
   const sizes = sel => Array.from(sec.querySelectorAll(sel))
     .filter(e => !e.closest('aside.notes') && e.textContent.trim() && e.getBoundingClientRect().height > 0)
     .map(e => parseFloat(getComputedStyle(e).fontSize));
@@ -150,8 +267,8 @@ MEASURE_SLIDE = r"""
   const wide = Array.from(sec.querySelectorAll('.jp-OutputArea-output'))
     .filter(o => o.scrollWidth > o.clientWidth + 2).length;
   return {
-    cells: cells.length, top: Math.round(top), bottom: Math.round(bottom), right: Math.round(right),
-    vh, vw, wide,
+    cells: cells.length, vh, vw, wide,
+    fit: fit(sec, {left: 0, top: 0, right: vw, bottom: vh}),
     text: text.length ? Math.min(...text) : null, code: code.length ? Math.min(...code) : null,
     // characters a line, estimated from the paragraphs' width (0.55 em a character)
     chars: Math.max(0, ...Array.from(sec.querySelectorAll('.jp-MarkdownCell .jp-RenderedMarkdown p'))
@@ -160,6 +277,42 @@ MEASURE_SLIDE = r"""
   };
 }
 """
+)
+
+# An exported deck (nbconvert's reveal.js, scaled to the window): every (sub)slide in turn with
+# its fragments shown, measured by FIT against the slide's own 1280x720 box (`.reveal .slides`),
+# once MathJax has re-rendered it (the deck re-renders a slide's formulas when it is shown; they
+# were typeset while hidden). Returns [[h, v, fit], ...]; leaves the deck on its first slide.
+MEASURE_DECK = (
+    r"""
+async () => {
+  const fit = """
+    + FIT
+    + r""";
+  // nbconvert's deck loads reveal.js through require.js (an anonymous module, named by its URL)
+  const url = Array.from(document.scripts).map(s => s.textContent.match(/"([^"]*reveal\.js\/dist\/reveal\.js)"/))
+    .filter(Boolean).map(m => m[1])[0];
+  const Reveal = window.Reveal || (url && window.require && window.require(url));
+  const hub = window.MathJax && window.MathJax.Hub;
+  const settled = () => new Promise(done => (hub ? hub.Queue([done]) : done()));
+  const out = [];
+  const hs = Array.from(document.querySelectorAll('.reveal .slides > section'));
+  for (const [h, hsec] of hs.entries()) {
+    const subs = Array.from(hsec.querySelectorAll(':scope > section'));
+    for (const [v, sec] of (subs.length ? subs : [hsec]).entries()) {
+      Reveal.slide(h, v);
+      await settled();
+      sec.querySelectorAll('.fragment').forEach(f => f.classList.add('visible'));
+      const r = document.querySelector('.reveal .slides').getBoundingClientRect();
+      out.push([h, v, fit(sec, {left: r.left, top: r.top, right: r.right, bottom: r.bottom})]);
+    }
+  }
+  Reveal.slide(0, 0);
+  await settled();
+  return out;
+}
+"""
+)
 
 # An exported page (nbconvert, MathJax 2): raw TeX left outside MathJax's own elements.
 EXPORT_STATE = r"""

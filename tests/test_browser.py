@@ -10,19 +10,29 @@ then for every notebook, with Run All going on while the slides and exports are 
   error or stderr, that the mathematics was rendered (no raw ``$$``, ``\\begin`` or ``\\frac`` in
   rendered markdown, every LaTeX output typeset), and that no worked solution shows an answer;
 * opens its slideshow (jupyterlab-rise) at 1280x720 with all fragments shown, and checks that the
-  number of slides matches the notebook's slideshow metadata, that no slide runs past 720 px,
-  that body text is at least 20 px and code at least 16 px, and that the speaker notes are there
-  (on every slide that carries a derivation or a figure);
+  number of slides matches the notebook's slideshow metadata, that nothing a reader would see is
+  cut off at any edge of the slide (see below), that body text is at least 20 px and code at
+  least 16 px, and that the speaker notes are there (on every slide that carries a derivation or
+  a figure);
 * opens the deck and the page that ``course.py export`` wrote, from ``file://`` with every other
-  request aborted (and counted: there must be none), and checks that the mathematics is rendered
-  and that the deck advances.
+  request aborted (and counted: there must be none), and checks that the mathematics is rendered,
+  that the deck advances and that no slide of the deck is cut off either.
+
+A slide fits when what a reader sees lies within it: the boxes of the text itself (the client
+rects of a Range over every visible text node, not the boxes of the blocks around it, which are
+cut off together with their text), of images, canvases and SVG, and of the drawn part of every
+typeset formula, each reduced to what its scrolled or overflow-hidden boxes let show; all of it
+within [0, 1280] x [0, 720] of the window (the deck: its scaled 1280x720 slide), to 1 px, on every
+side. Speaker notes and what the slideshow hides are left out. A failure names every such slide
+with its worst overflow and the text that reaches out (js.FIT).
 
 Screenshots go to build/screenshots/ (git-ignored): JupyterLab after Run All, the first subslide
-of every slide and every overflowing one (all slides with ROTLIB_ALL_SCREENSHOTS=1), the exported
-page and the deck's first two slides. The per-notebook summary line (slides, overflow, font
-sizes, line length, notes, timings) is printed with `pytest -s`. The server and Chromium are
-stopped by the process ids this test started, whatever happens; every wait is bounded, and the
-whole module has a time budget after which the remaining checks fail at once.
+of every slide and every one that cuts content off (all slides with ROTLIB_ALL_SCREENSHOTS=1), the
+exported page, the deck's first two slides and every deck slide that cuts content off. The
+per-notebook summary line (slides, how many cut content off, font sizes, line length, notes,
+timings) is printed with `pytest -s`. The server and Chromium are stopped by the process ids this
+test started, whatever happens; every wait is bounded, and the whole module has a time budget
+after which the remaining checks fail at once.
 """
 
 from __future__ import annotations
@@ -49,14 +59,18 @@ NOTEBOOK_FILES = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb"))
 SHOTS = ROOT / "build" / "screenshots"
 WIDTH, HEIGHT = 1280, 720
 MIN_TEXT_PX, MIN_CODE_PX = 20.0, 16.0
-BUDGET_S = 1200.0  # the whole module (a safety net, not a target: --durations prints its time)
+FIT_TOL_PX = 1.0  # what reaches out of the slide by more than this is cut off
+# the whole module; its usual run time is printed by --durations (a loaded machine may need more:
+# ROTLIB_BROWSER_BUDGET_S=2400)
+BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "1200"))
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
+MATHJAX_S = 180.0  # MathJax 2 on an exported page or deck (it waits for a font it lacks)
 _START: list[float] = []  # when the first browser check began
 # screenshots of the slideshow: the first of each slide and every overflowing one; all with
 # ROTLIB_ALL_SCREENSHOTS=1 (each costs about 0.2 s)
 ALL_SHOTS = os.environ.get("ROTLIB_ALL_SCREENSHOTS", "") not in ("", "0")
 
-# Slides of notebooks whose fit is a known, reported failure: {notebook: reason}. Empty when every
+# Notebooks whose slides' fit is a known, reported failure: {notebook: reason}. Empty when every
 # notebook fits.
 SLIDE_FIT_XFAIL: dict[str, str] = {}
 
@@ -180,7 +194,7 @@ def shared_context(browser):
 
 def _context(browser, offline: bool = False):
     ctx = browser.new_context(viewport={"width": WIDTH, "height": HEIGHT})
-    ctx.set_default_timeout(30_000)
+    ctx.set_default_timeout(60_000)  # JupyterLab on a loaded machine
     blocked: list[str] = []
     if offline:
 
@@ -265,9 +279,15 @@ def open_slideshow(lab, page, name: str) -> None:
     page.goto(f"{lab.url}/rise/slides/{name}?token={lab.token}", wait_until="commit")
 
 
+def describe_cut(h: int, v: int, fit: dict) -> str:
+    """One slide that cuts content off, for an author: where, by how much, and what text."""
+    what = "; ".join(f"{i['side']} +{i['px']} px {i['text']!r}" for i in fit["items"][:3])
+    return f"{h}/{v} +{fit['over']:.0f} px: {what}"
+
+
 def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
-    """Problems, overflowing slides, and a one-line summary of the slideshow of `name` (opened by
-    open_slideshow)."""
+    """Problems, slides that cut content off (describe_cut), and a one-line summary of the
+    slideshow of `name` (opened by open_slideshow)."""
     served = lab.root / "slides" / name  # the copy this page shows (others may edit ours)
     total, per_slide = expected_slides(served)
     page.wait_for_selector(".reveal .slides section.present", timeout=60_000)
@@ -292,9 +312,9 @@ def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
         for v in range(len(subs)):
             page.evaluate(f"location.hash = '#/{h}/{v}'")
             m = _wait(page, js.MEASURE_SLIDE, lambda s: s is not None, 10, f"slide {h}/{v}", [h, v])
-            over = m["bottom"] > HEIGHT or m["top"] < 0
+            over = m["fit"]["over"] > FIT_TOL_PX
             if over:
-                overflow.append(f"{h}/{v} by {max(m['bottom'] - HEIGHT, -m['top'])} px")
+                overflow.append(describe_cut(h, v, m["fit"]))
             if over or v == 0 or ALL_SHOTS:
                 _shot(page, f"slides-{Path(name).stem}-{h:02d}-{v:02d}.jpg")
             if m["text"] is not None:
@@ -319,7 +339,7 @@ def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
     if min_code is not None and min_code < MIN_CODE_PX:
         problems.append(f"code {min_code} px < {MIN_CODE_PX} px")
     summary = (
-        f"{name}: {total} slides, {len(overflow)} overflowing {overflow}, "
+        f"{name}: {total} slides, {len(overflow)} cut off, "
         f"text >= {min_text} px, code >= {min_code} px, lines <= ~{max(chars)} characters, "
         f"{notes} notes"
     )
@@ -397,21 +417,28 @@ def _math_settled(s) -> bool:
     return s["mathjax"] and not s["pending"] and not s["raw"]
 
 
-def check_exports(browser, out: Path, name: str) -> list[str]:
+def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
+    """Problems of the exported page and deck of `name`, and the deck's slides that cut content
+    off (describe_cut)."""
     stem = Path(name).stem
     has_math = "$" in (NOTEBOOKS / name).read_text(encoding="utf-8")
     problems: list[str] = []
+    cut: list[str] = []
     ctx, blocked = _offline_context(browser)
     try:
         pg = ctx.new_page()
         pg.goto((out / f"{stem}.html").as_uri())
-        state = _wait(pg, js.EXPORT_STATE, _math_settled, 60, f"MathJax in {stem}.html")
+        state = _wait(pg, js.EXPORT_STATE, _math_settled, MATHJAX_S, f"MathJax in {stem}.html")
         if has_math and not state["rendered"]:
             problems.append(f"{stem}.html: no mathematics was typeset")
         _shot(pg, f"export-{stem}-page.jpg")
         pg.goto((out / f"{stem}.slides.html").as_uri())
         state = _wait(
-            pg, js.EXPORT_STATE, lambda s: _math_settled(s) and s["reveal"], 60, f"{stem} deck"
+            pg,
+            js.EXPORT_STATE,
+            lambda s: _math_settled(s) and s["reveal"],
+            MATHJAX_S,
+            f"{stem} deck",
         )
         if has_math and not state["rendered"]:
             problems.append(f"{stem}.slides.html: no mathematics was typeset")
@@ -423,11 +450,20 @@ def check_exports(browser, out: Path, name: str) -> list[str]:
         if (state["present"], state["hash"]) == first:
             problems.append(f"{stem}.slides.html: the deck does not advance")
         _shot(pg, f"export-{stem}-deck-1.jpg")
+        # every slide of the deck, as the slideshow's (the deck scales its 1280x720 to the window)
+        cut_at = [
+            (h, v, fit) for h, v, fit in pg.evaluate(js.MEASURE_DECK) if fit["over"] > FIT_TOL_PX
+        ]
+        cut = [f"deck {describe_cut(h, v, fit)}" for h, v, fit in cut_at]
+        for h, v, _ in cut_at[:5]:
+            pg.evaluate(f"location.hash = '#/{h}/{v}'")
+            pg.wait_for_timeout(500)
+            _shot(pg, f"export-{stem}-deck-{h:02d}-{v:02d}.jpg")
     finally:
         ctx.close()
     if blocked:
         problems.append(f"the exports asked the network for {blocked[:5]}")
-    return problems
+    return problems, cut
 
 
 def _offline_context(browser):
@@ -455,8 +491,9 @@ def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, na
             started = False
         times["open"] = time.monotonic() - t0
         open_slideshow(lab, slides_page, name)
+        deck_cut: list[str] = []
         try:
-            report["exports"] = check_exports(browser, export_job.result(), name)
+            report["exports"], deck_cut = check_exports(browser, export_job.result(), name)
         except Timeout as exc:
             report["exports"] = [str(exc)]
         times["exports"] = time.monotonic() - t0
@@ -485,11 +522,73 @@ def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, na
             pg.close()
         lab.shutdown_kernels()
     failures = [f"{part}: {p}" for part, ps in report.items() for p in ps]
-    assert not failures, "\n".join(failures)
+    overflow += deck_cut  # the exported deck's slides, measured the same way
+    total = expected_slides(lab.root / "slides" / name)[0]
+    cut = (
+        f"{len(overflow) - len(deck_cut)} of {total} slides of the slideshow and {len(deck_cut)} "
+        f"of the exported deck cut content off at the edge of the {WIDTH}x{HEIGHT} slide (the "
+        "text's own boxes, pictures and formulas; slide h/v, worst overflow, what reaches out):\n  "
+        + "\n  ".join(overflow)
+    )
+    assert not failures, "\n".join(failures + ([cut] if overflow else []))
     if overflow and name in SLIDE_FIT_XFAIL:
         pytest.xfail(f"{SLIDE_FIT_XFAIL[name]}; measured: {', '.join(overflow)}")
-    total = expected_slides(lab.root / "slides" / name)[0]
-    assert not overflow, f"{len(overflow)} of {total} slides run past {HEIGHT} px: {overflow}"
+    assert not overflow, cut
+
+
+# The fit measure on slides made for it: what it must see as cut off, and what it must leave out.
+FIT_CASES = {
+    "fits": ("<p>A short line.</p><aside class='notes'>notes</aside>", None),
+    "long line": (f"<p style='white-space: nowrap'>{'word ' * 300}END</p>", "right"),
+    # the block is as wide as the slide, its text is cut off by it: the block's box fits
+    "clipped by its box": (
+        f"<div style='overflow: hidden; white-space: nowrap; width: 1200px'>{'word ' * 300}</div>",
+        "right",
+    ),
+    "scrolled output": (
+        f"<pre style='overflow-x: auto; white-space: pre; width: 600px'>{'x' * 400}</pre>",
+        "right",
+    ),
+    "left edge": ("<p style='margin-left: -40px'>starts before the slide</p>", "left"),
+    "below": ("<div style='height: 700px'></div><p>the last line</p>", "bottom"),
+    "picture": ("<canvas width='200' height='100' style='margin-left: 1200px'></canvas>", "right"),
+    "hidden text": (
+        f"<p style='display: none'>{'hidden ' * 300}</p>"
+        f"<p style='visibility: hidden; white-space: nowrap'>{'hidden ' * 300}</p>"
+        f"<aside class='notes' style='white-space: nowrap'>{'notes ' * 300}</aside>",
+        None,
+    ),
+    "spaces only run over": ("<pre style='white-space: pre-wrap'>" + " " * 3000 + "x</pre>", None),
+}
+
+
+def test_fit_measure_sees_what_a_reader_sees(browser):
+    ctx, _ = _context(browser)
+    try:
+        page = ctx.new_page()
+        page.set_content(
+            "<body style='margin: 0; font: 20px sans-serif'>"
+            + "".join(
+                f"<section data-case='{k}' style='width: {WIDTH}px; height: {HEIGHT}px; "
+                f"display: none'>{html}</section>"
+                for k, (html, _) in FIT_CASES.items()
+            )
+            + "</body>"
+        )
+        for case, (_, side) in FIT_CASES.items():
+            fit = page.evaluate(
+                "([fit, k, w, h]) => { const s = document.querySelector(`[data-case='${k}']`);"
+                " s.style.display = 'block'; const r = eval(fit)(s, {left: 0, top: 0, right: w,"
+                " bottom: h}); s.style.display = 'none'; return r; }",
+                [js.FIT, case, WIDTH, HEIGHT],
+            )
+            if side is None:
+                assert fit["over"] <= FIT_TOL_PX, (case, fit)
+            else:
+                assert fit[side] > 10, (case, fit)
+                assert fit["items"] and fit["items"][0]["side"] == side, (case, fit)
+    finally:
+        ctx.close()
 
 
 def test_screenshots_are_git_ignored():
