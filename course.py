@@ -37,6 +37,7 @@ EXTRAS = {
     "refresh": "course,test",
     "bench": "bench",
     "export": "course",
+    "export-pdf": "course,pdf",
     "build": "course,site",
 }
 EXPORT_DIR = ROOT / "build" / "export"
@@ -46,9 +47,10 @@ SHUTDOWN_WAIT_S = 30.0
 # what each extra must make importable, for --here (the active environment is used as it is)
 MODULES = {
     "course": ["jupyterlab", "jupyterlab_rise", "ipywidgets", "ipykernel"],
-    "test": ["pytest", "nbval", "hypothesis", "scipy", "ruff", "nbclient"],
+    "test": ["pytest", "nbval", "hypothesis", "scipy", "ruff", "nbclient", "pypdf"],
     "bench": ["scipy", "quaternion"],
     "site": ["sphinx", "myst_nb", "sphinx_book_theme"],
+    "pdf": ["playwright"],
 }
 use_active_env = False  # set by --here
 
@@ -325,9 +327,18 @@ def cmd_export(args: argparse.Namespace) -> int:
             raise CourseError(f"not a notebook (an .ipynb file): {t}")
     out = Path(args.out).expanduser() if args.out else EXPORT_DIR
     out = out if out.is_absolute() else Path.cwd() / out
-    py = setup(EXTRAS["export"])
+    if args.pdf and not Path("/usr/bin/chromium").exists():
+        raise CourseError(
+            "export --pdf prints with Chromium: install it (`sudo apt-get install chromium`) "
+            "and run the command again"
+        )
+    py = setup(EXTRAS["export-pdf" if args.pdf else "export"])
     tool = ROOT / "tools" / "export_notebooks.py"
-    return run([py, tool, "--out", out.resolve(), *targets], cwd=ROOT)
+    code = run([py, tool, "--out", out.resolve(), *targets], cwd=ROOT)
+    if code or not args.pdf:
+        return code
+    handouts = ROOT / "tools" / "handouts.py"
+    return run([py, handouts, "--out", (out / "handouts").resolve(), *targets], cwd=ROOT)
 
 
 def _tool(name: str):
@@ -414,6 +425,12 @@ def parser() -> argparse.ArgumentParser:
     )
     export.add_argument("notebooks", nargs="*", metavar="NOTEBOOK", help="paths of .ipynb files")
     export.add_argument("--out", metavar="DIR", help="output folder (default: build/export)")
+    export.add_argument(
+        "--pdf",
+        action="store_true",
+        help="also print the handouts into DIR/handouts/ with Chromium: each student deck (one "
+        "slide per page) and page, and the instructor's deck with its speaker notes",
+    )
     sub.add_parser(
         "build",
         help="build the editions: student workbook, course website, instructor's edition",

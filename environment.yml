@@ -23,6 +23,7 @@ dependencies:
   - nbformat>=5.11,<6
   - nbclient>=0.11,<0.12
   - check-jsonschema>=0.39,<0.40
+  - pypdf>=6.1,<7
   - pip:
       - jupyterlab-rise>=0.43,<1
       - jupyter-server-mathjax>=0.2.6,<0.3

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import base64
 import re
+from html import unescape
 
 import matplotlib
 
@@ -140,7 +141,7 @@ def test_euler_explorer_update_at_the_lock():
     assert drawn["state"]["locked"]
     assert drawn["readout"].get_text().startswith("GIMBAL LOCK at β = 0°")
     assert "only α + γ counts" in drawn["readout"].get_text()
-    assert drawn["readout"].get_color() == "tab:red"
+    assert drawn["readout"].get_color() == rp.PALETTE["vermillion"]
     n1, n2 = (_ring_normal(r) for r in drawn["rings"][:2])
     assert abs(n1 @ n2) > 1 - 1e-12  # the lock is visible: rings 1 and 2 coplanar
     R = rl.euler_to_matrix(np.radians([40, 0, 30]), "ZXZ")
@@ -169,16 +170,55 @@ def test_euler_explorer_sliders(seq, lo, hi):
 
 def test_explorer_display_carries_the_static_figure():
     demo = rp.euler_explorer("ZXZ")
-    bundle = demo._repr_mimebundle_()
+    bundle, metadata = demo._repr_mimebundle_()
     assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == demo.widget.model_id
     assert base64.b64decode(bundle["image/png"]) == demo.png
     assert "JupyterLab" in bundle["text/plain"]
+    # the static picture's text alternative, as rp.show writes it
+    assert metadata == {"image/png": {"alt": demo.alt}}
+    assert rp.alt_text_problem(demo.alt) is None and "'ZXZ'" in demo.alt
+
+
+def _explorers():
+    return [
+        rp.euler_explorer("ZXZ"),
+        rp.euler_explorer("ZYX"),
+        rp.intrinsic_extrinsic_stepper(),
+        rp.intrinsic_extrinsic_stepper(seq="zxz"),
+        rp.slerp_explorer(),
+        rp.integrator_explorer(),
+    ]
+
+
+def test_every_explorer_has_its_own_alt_and_labelled_sliders():
+    demos_ = _explorers()
+    alts = [d.alt for d in demos_]
+    assert all(rp.alt_text_problem(a) is None for a in alts)
+    assert len(set(alts)) == len(alts), "one alt per explorer"
+    for demo in demos_:
+        for name, control in demo.controls.items():
+            assert control.description.strip(), f"{demo.name}: slider {name!r} has no label"
+
+
+@pytest.mark.parametrize("bad, error", [(None, TypeError), ("a frame", ValueError)])
+def test_explorer_refuses_a_missing_alt(bad, error):
+    import ipywidgets as widgets
+
+    with pytest.raises(error, match="explorer's alt"):
+        demos.Explorer(
+            "x",
+            {"t": widgets.FloatSlider(description="t")},
+            lambda t: {},
+            lambda fig, s: {},
+            (2.0, 2.0),
+            alt=bad,
+        )
 
 
 def test_euler_frame_strip():
     _fig, axes, states = rp.euler_frame_strip("ZYX")
     assert len(axes) == 4 and [s["level"] for s in states] == ["free", "free", "near", "locked"]
-    assert axes[-1].title.get_color() == "tab:red"
+    assert axes[-1].title.get_color() == rp.PALETTE["vermillion"]
 
 
 # --- 2. intrinsic and extrinsic step by step ---------------------------------------------------
@@ -355,6 +395,49 @@ def test_animation_is_offline_small_and_complete(animations, name):
     assert img is not None
     assert f'frames[0] = "data:image/png;base64,{img.group(2)}"' in html
     assert html.count(img.group(1)) == 2  # the element and the script that drives it
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED_FRAMES))
+def test_animation_is_accessible(animations, name):
+    html = animations[name]
+    # the wrapper: a named group described by the text alternative
+    wrapper = re.match(r"<div [^>]*>", html).group(0)
+    assert 'role="group"' in wrapper and 'aria-label="animation, ' in wrapper
+    described = re.search(r'aria-describedby="([^"]+)"', wrapper).group(1)
+    alt = re.search(rf'<p class="rotlib-alt" id="{described}" style="[^"]*">([^<]+)</p>', html)
+    assert alt is not None and rp.alt_text_problem(alt.group(1)) is None
+    # the first frame's picture carries the same text alternative
+    img = re.search(r"<img\b[^>]*>", html).group(0)
+    assert f'alt="{alt.group(1)}"' in img
+    # the slider has a name, every button one (symbols are not names), the radios their labels
+    sliders = re.findall(r'<input\b[^>]*type="range"[^>]*>', html)
+    assert len(sliders) == 1 and f'aria-label="{demos.SLIDER_LABEL}"' in sliders[0]
+    buttons = re.findall(r"<button\b[^>]*>", html)
+    assert len(buttons) == 9
+    assert all(re.search(r'aria-label="[A-Z][a-z ]+"', b) for b in buttons), buttons
+    for radio in re.findall(r'<input\b[^>]*type="radio"[^>]*>', html):
+        rid = re.search(r'id="([^"]+)"', radio).group(1)
+        assert re.search(rf'<label for="{rid}">\w+</label>', html), radio
+
+
+def test_animations_have_their_own_alts(animations):
+    alts = {
+        k: unescape(re.search(r'<p class="rotlib-alt"[^>]*>([^<]+)</p>', h).group(1))
+        for k, h in animations.items()
+    }
+    assert len(set(alts.values())) == len(alts)
+    assert "'ZXZ'" in alts["euler"] and "β = 0°" in alts["euler"]
+    assert "'ZYX'" in alts["tait_bryan"] and "β = 90°" in alts["tait_bryan"]
+
+
+def test_animation_alt_can_be_given_and_is_checked():
+    mine = "The slerp explorer's frames, three of them, from t = 0 to t = 1."
+    html = rp.slerp_animation(n_frames=3, alt=mine).data
+    assert 'alt="The slerp explorer&#x27;s frames, three of them, from t = 0 to t = 1."' in html
+    with pytest.raises(ValueError, match="animation's alt"):
+        rp.slerp_animation(n_frames=2, alt="slerp")
+    with pytest.raises(TypeError, match="animation's alt"):
+        rp.euler_animation("ZXZ", n_frames=2, alt=3)
 
 
 def test_animation_html_is_deterministic():

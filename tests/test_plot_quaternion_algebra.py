@@ -60,7 +60,7 @@ def test_plot_unit_products_cells_and_colours():
     # the cell colour says the sign: 6 negative off-diagonal cells + 3 diagonal −1 are blue
     faces = [p.get_facecolor() for p in ax.patches if isinstance(p, Rectangle)]
     assert len(faces) == 16
-    blue = matplotlib.colors.to_rgba("#a9c8e8")
+    blue = matplotlib.colors.to_rgba(rp.PALETTE_LIGHT["light sky blue"])
     n_blue = sum(np.allclose(f, blue) for f in faces)
     assert n_blue == sum(cell.startswith("−") for cell in FLAT) == 6
     # the cycle: three arrows i -> j -> k -> i

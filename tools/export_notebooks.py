@@ -50,6 +50,19 @@ MathJax.Hub.Config({"HTML-CSS": {availableFonts: [], preferredFont: null, webFon
 {% endblock html_head_js_mathjax %}
 """
 
+# nbconvert's lab templates write no alt attribute (nbconvert then puts in its placeholder "No
+# description has been provided for this image"): the figure's text alternative, which
+# rotlib.plot.show stores in the output's metadata (image/png -> alt), goes into its <img>
+ALT_TEXT = """{% block data_png scoped %}
+{%- set alt = output | get_metadata('alt', 'image/png') -%}
+{%- if alt -%}
+{{ super() | replace('<img ', '<img alt="' ~ (alt | escape_html) ~ '" ', 1) }}
+{%- else -%}
+{{ super() }}
+{%- endif -%}
+{% endblock data_png %}
+"""
+
 # the stock templates with the network-only mermaid loader left out and the course's theme last
 # in the cascade (after reveal's theme)
 TEMPLATES = {
@@ -57,6 +70,7 @@ TEMPLATES = {
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
 """
     + MATHJAX_FONTS
+    + ALT_TEXT
     + """
 {% block body_footer %}{{ super() }}
 <link rel="stylesheet" href="assets/rise.css">
@@ -66,6 +80,7 @@ TEMPLATES = {
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
 """
     + MATHJAX_FONTS
+    + ALT_TEXT
     + """
 """,
 }

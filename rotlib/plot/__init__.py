@@ -4,8 +4,12 @@ The notebooks keep their cells about the mathematics; the drawing code lives her
 reader can open it with ``rotlib.plot.draw_frame??``. Every function draws into a matplotlib
 ``Axes`` it is given (or makes one) and returns what it made, so figures can be combined.
 
-Colours follow one rule everywhere: x / i red, y / j green, z / k blue; the world frame is
-drawn thin and grey, a rotated frame bold.
+Colours follow one rule everywhere: the Okabe-Ito palette (``PALETTE``, safe for readers with
+any common colour-vision deficiency) and greys, nothing else; x / i vermillion, y / j bluish
+green, z / k blue (``AXIS_COLORS``); the world frame is drawn thin and grey, a rotated frame
+bold. Colour never carries the information alone: a frame's axes are labelled at their arrow
+tips, and the curves of one figure differ in line style or marker as well (the legend shows
+both).
 """
 
 # Each module lists its figures in __all__; the package exports them all, so that a notebook

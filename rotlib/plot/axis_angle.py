@@ -24,7 +24,7 @@ import numpy as np
 from .. import _validate as v
 from ..axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
 from ..interpolate import axis_angle_lerp, axis_angle_slerp
-from .core import draw_arc, draw_vector, plot_speed, set_equal_3d
+from .core import PALETTE, draw_arc, draw_vector, plot_speed, set_equal_3d
 
 __all__ = [
     "RODRIGUES_COLORS",
@@ -44,20 +44,21 @@ UNIFORM_TURN = "uniform turn about the axis of R₁R₀ᵀ"
 r"""The reference path :math:`R(t) = R(t\Theta, c)\,R_0`, where :math:`R_1R_0^T = R(\Theta, c)`."""
 
 RODRIGUES_COLORS = {
-    "a": "black",
+    "a": PALETTE["black"],
     "v": "0.35",
-    "v_a": "tab:purple",
-    "v_perp": "tab:orange",
-    "v_cross": "tab:cyan",
-    "v_perp_rot": "tab:brown",
-    "v_rot": "tab:pink",
+    "v_a": PALETTE["reddish purple"],
+    "v_perp": PALETTE["orange"],
+    "v_cross": PALETTE["sky blue"],
+    "v_perp_rot": PALETTE["blue"],
+    "v_rot": PALETTE["vermillion"],
 }
-"""Colours of the pieces of Rodrigues' construction (the x/y/z colours stay for the axes)."""
+"""Colours of the pieces of Rodrigues' construction, from rotlib.plot.PALETTE; every piece is
+also named by its label at the tip (or along it, for v and v'), so colour is not the only clue."""
 
 PATH_STYLES = {
-    "axis-angle lerp": {"color": "tab:orange", "marker": "o"},
-    "axis-angle slerp": {"color": "tab:cyan", "marker": "s"},
-    UNIFORM_TURN: {"color": "tab:purple", "marker": "^"},
+    "axis-angle lerp": {"color": PALETTE["orange"], "ls": "--", "marker": "o"},
+    "axis-angle slerp": {"color": PALETTE["sky blue"], "ls": "-", "marker": "s"},
+    UNIFORM_TURN: {"color": PALETTE["reddish purple"], "ls": ":", "marker": "^"},
 }
 
 
@@ -205,10 +206,12 @@ def plot_trace_formula_error(ax=None, n: int = 60):
         errors[f"trace formula, {where}"] = np.abs(np.arccos(cos_t) - theta)
         errors[f"rl.matrix_to_axis_angle, {where}"] = np.abs(matrix_to_axis_angle(R)[1] - theta)
         styles[f"trace formula, {where}"] = "-" if where == "θ = δ" else "--"
-        styles[f"rl.matrix_to_axis_angle, {where}"] = "-" if where == "θ = δ" else "--"
+        styles[f"rl.matrix_to_axis_angle, {where}"] = (
+            "-." if where == "θ = δ" else (0, (5, 1.5, 1, 1.5, 1, 1.5))
+        )
     floor = 1e-18  # exact zeros cannot be drawn on a log axis
     for name, ls in styles.items():
-        color = "tab:red" if name.startswith("trace") else "tab:blue"
+        color = PALETTE["vermillion"] if name.startswith("trace") else PALETTE["blue"]
         ax.loglog(delta, np.maximum(errors[name], floor), ls=ls, color=color, lw=2, label=name)
     ax.loglog(delta, delta, color="0.6", lw=1, ls=":", label="error = δ (all digits lost)")
     ax.set_xlabel("δ (rad)")
@@ -284,6 +287,7 @@ def plot_interpolation_speeds(axis0, angle0, axis1, angle1, n: int = 201, ax=Non
     ax = plot_speed(t_mid, speeds, ax=ax, title="Angular speed along the interpolated rotations")
     for line, name in zip(ax.get_lines(), speeds, strict=True):
         line.set_color(PATH_STYLES[name]["color"])
+        line.set_linestyle(PATH_STYLES[name]["ls"])
     top = max(float(np.max(s)) for s in speeds.values())
     ax.set_ylim(0.0, 1.5 * top)  # room for the legend above the curves
     ax.legend(loc="upper right", fontsize=9)
@@ -343,7 +347,7 @@ def plot_axis_paths(axis0, angle0, axis1, angle1, n: int = 11, point=(0.0, 0.0, 
             st = PATH_STYLES[name]
             dots = axes if kind == "axis" else R @ pt
             curve = fine[name][0] if kind == "axis" else fine[name][1] @ pt
-            ax.plot(*curve.T, color=st["color"], lw=1.2)
+            ax.plot(*curve.T, color=st["color"], ls=st["ls"], lw=1.2)
             ax.scatter(
                 *dots.T,
                 color=st["color"],
@@ -480,8 +484,12 @@ def plot_euler_sphere_construction(
     ax.set_axis_off()
     ax.view_init(elev=elev, azim=azim)
     _sphere(ax)
-    for key, color in (("n_green", "tab:green"), ("n_red", "tab:red"), ("n_blue", "tab:blue")):
-        ax.plot(*_circle(d[key]).T, color=color, lw=1.6)
+    for key, color, ls in (
+        ("n_green", PALETTE["bluish green"], "-"),
+        ("n_red", PALETTE["vermillion"], "-."),
+        ("n_blue", PALETTE["blue"], (0, (8, 3))),
+    ):
+        ax.plot(*_circle(d[key]).T, color=color, lw=1.6, ls=ls)
     O, axis, theta = d["O"], d["axis"], d["theta"]
     ax.plot(*np.stack([-1.25 * O, 1.25 * O]).T, color="k", lw=1.2)
     # B's path to A: the small circle about the axis (the rotation really moves B this way)
@@ -491,7 +499,7 @@ def plot_euler_sphere_construction(
     small = h + np.cos(s) * radial + np.sin(s) * np.cross(axis, radial)
     ax.plot(
         *small.T,
-        color="tab:purple",
+        color=PALETTE["reddish purple"],
         lw=2.2,
         ls=":",
         label=f"B → A about the axis: angle θ = {np.degrees(theta):.0f}° at O",
@@ -509,7 +517,11 @@ def plot_euler_sphere_construction(
         ax.scatter(*p, color="k", s=18, depthshade=False)
         ax.text(*(1.1 * p), name, fontsize=12)
     ax.text(0, 0, 0, "S", fontsize=11)
-    ax.set_title("great circles: green, its image red, bisector blue; axis SO", fontsize=10)
+    ax.set_title(
+        "great circles: green (solid), its image red (dash-dot),\n"
+        "bisector blue (long dashes); axis SO",
+        fontsize=10,
+    )
 
     ax2 = fig.add_subplot(1, 2, 2)
     delta = np.linspace(0.0, np.pi / 2, 181)
@@ -523,7 +535,7 @@ def plot_euler_sphere_construction(
     )
     ax2.axhline(
         np.degrees(min(theta, 2 * np.pi - theta)),
-        color="tab:purple",
+        color=PALETTE["reddish purple"],
         lw=1.5,
         ls=":",
         label=f"rotation angle θ = {np.degrees(min(theta, 2 * np.pi - theta)):.0f}°",
@@ -587,10 +599,10 @@ def plot_vector_slerp(u, v_, t: float, elev: float = 30, azim: float = -50):
     normal = np.cross(uu, vv) / np.sin(theta)
     ax.plot(*_circle(normal).T, color="0.6", lw=0.8, ls="--")
     ax.plot(*_great_arc(uu, vv).T, color="0.3", lw=2.5)
-    draw_vector(ax, uu, color="tab:red", label="$u$")
-    draw_vector(ax, vv, color="tab:blue", label="$v$")
-    draw_vector(ax, w, color="tab:purple", label="$w$")
-    draw_arc(ax, normal, 0.35 * uu, tt * theta, color="tab:purple", lw=1.2)
+    draw_vector(ax, uu, color=PALETTE["vermillion"], label="$u$")
+    draw_vector(ax, vv, color=PALETTE["blue"], label="$v$")
+    draw_vector(ax, w, color=PALETTE["reddish purple"], label="$w$")
+    draw_arc(ax, normal, 0.35 * uu, tt * theta, color=PALETTE["reddish purple"], lw=1.2)
     ax.set_title(
         rf"on the sphere: $w$ at $t\theta$ from $u$, on the great arc (t = {tt:.3g})", fontsize=10
     )
@@ -612,9 +624,9 @@ def plot_vector_slerp(u, v_, t: float, elev: float = 30, azim: float = -50):
     s = np.linspace(0, theta, 61)
     ax2.plot(np.cos(s), np.sin(s), color="0.3", lw=2)
     labels = {
-        "u": ("$u$", "tab:red", "-"),
-        "v": ("$v$", "tab:blue", "-"),
-        "w": ("$w$", "tab:purple", "-"),
+        "u": ("$u$", PALETTE["vermillion"], "-"),
+        "v": ("$v$", PALETTE["blue"], "-"),
+        "w": ("$w$", PALETTE["reddish purple"], "-"),
         "w_perp": (r"$w_\perp$", "0.4", "--"),
     }
     for name, (label, color, ls) in labels.items():
@@ -627,18 +639,25 @@ def plot_vector_slerp(u, v_, t: float, elev: float = 30, azim: float = -50):
         ax2.text(*(1.12 * xy[name]), label, color=color, fontsize=13, ha="center", va="center")
     # the parallelogram alpha u + beta v = w
     for p, q in ((xy["alpha u"], xy["w"]), (xy["beta v"], xy["w"])):
-        ax2.plot(*np.stack([p, q]).T, color="tab:purple", lw=1, ls=":")
-    ax2.plot(*xy["alpha u"], "o", color="tab:red", ms=5)
-    ax2.text(xy["alpha u"][0], -0.12, r"$\alpha u$", color="tab:red", fontsize=12, ha="center")
-    ax2.plot(*xy["beta v"], "o", color="tab:blue", ms=5)
-    ax2.text(*(xy["beta v"] + [-0.16, 0.0]), r"$\beta v$", color="tab:blue", fontsize=12)
+        ax2.plot(*np.stack([p, q]).T, color=PALETTE["reddish purple"], lw=1, ls=":")
+    ax2.plot(*xy["alpha u"], "o", color=PALETTE["vermillion"], ms=5)
+    ax2.text(
+        xy["alpha u"][0],
+        -0.12,
+        r"$\alpha u$",
+        color=PALETTE["vermillion"],
+        fontsize=12,
+        ha="center",
+    )
+    ax2.plot(*xy["beta v"], "o", color=PALETTE["blue"], ms=5)
+    ax2.text(*(xy["beta v"] + [-0.16, 0.0]), r"$\beta v$", color=PALETTE["blue"], fontsize=12)
     s = np.linspace(0, tt * theta, 31)
-    ax2.plot(0.3 * np.cos(s), 0.3 * np.sin(s), color="tab:purple", lw=1.2)
+    ax2.plot(0.3 * np.cos(s), 0.3 * np.sin(s), color=PALETTE["reddish purple"], lw=1.2)
     ax2.text(
         0.36 * np.cos(tt * theta / 2),
         0.36 * np.sin(tt * theta / 2),
         r"$t\theta$",
-        color="tab:purple",
+        color=PALETTE["reddish purple"],
         fontsize=12,
     )
     ax2.set_aspect("equal")

@@ -8,11 +8,51 @@ import numpy as np
 from .. import _validate as v
 from ..axis_angle import axis_angle_to_matrix
 
-AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
-"""Colours of the x, y, z (i, j, k) axes in every figure."""
+PALETTE = {
+    "black": "#000000",
+    "orange": "#E69F00",
+    "sky blue": "#56B4E9",
+    "bluish green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "reddish purple": "#CC79A7",
+}
+"""Okabe and Ito's eight colours, told apart with every common colour-vision deficiency.
+
+Every figure of rotlib.plot draws in these and in greys only (a test checks it); yellow is
+kept for fills, not for lines or text on white (too little contrast). Colour never carries the
+information alone: curves of one figure differ in line style or marker as well, frames carry
+their axis labels at the arrow tips."""
+
+PALETTE_LIGHT = {
+    "light orange": "#F9E7BF",
+    "light sky blue": "#D5ECFA",
+}
+"""Tints of two palette colours (three quarters white) for table cells under coloured text
+(the palette colours on them keep a contrast of 3:1, enough for large bold text)."""
+
+AXIS_COLORS = (PALETTE["vermillion"], PALETTE["bluish green"], PALETTE["blue"])
+"""Colours of the x, y, z (i, j, k) axes in every figure: vermillion, bluish green, blue."""
+
+CURVE_STYLES = (
+    {"color": PALETTE["blue"], "ls": "-", "marker": "o"},
+    {"color": PALETTE["vermillion"], "ls": "--", "marker": "s"},
+    {"color": PALETTE["bluish green"], "ls": "-.", "marker": "^"},
+    {"color": PALETTE["reddish purple"], "ls": ":", "marker": "D"},
+    {"color": PALETTE["orange"], "ls": (0, (5, 1.5, 1, 1.5, 1, 1.5)), "marker": "v"},
+    {"color": PALETTE["sky blue"], "ls": (0, (8, 2)), "marker": "P"},
+    {"color": PALETTE["black"], "ls": (0, (1, 3)), "marker": "X"},
+)
+"""Colour, line style and marker of the n-th curve of a figure whose curves have no style of
+their own (:func:`plot_speed`): each differs from the others in all three."""
 
 __all__ = [
     "AXIS_COLORS",
+    "CURVE_STYLES",
+    "PALETTE",
+    "PALETTE_LIGHT",
+    "alt_text_problem",
     "draw_arc",
     "draw_frame",
     "draw_frames",
@@ -20,7 +60,11 @@ __all__ = [
     "new_axes",
     "plot_speed",
     "set_equal_3d",
+    "show",
 ]
+
+ALT_MIN_WORDS = 6
+"""The shortest alternative text :func:`show` accepts, in words: a sentence, not a label."""
 
 
 def set_equal_3d(ax, lim: float = 1.2) -> None:
@@ -144,12 +188,17 @@ def draw_arc(
 
 
 def plot_speed(t, speeds: dict, ax=None, ylabel="angular speed (rad per unit t)", title=None):
-    """Line plot of one or more speed curves over t, e.g. ``{"slerp": w1, "lerp": w2}``."""
+    """Line plot of one or more speed curves over t, e.g. ``{"slerp": w1, "lerp": w2}``.
+
+    The n-th curve takes the colour and line style of ``CURVE_STYLES[n]`` (the legend shows
+    both), so that the curves are told apart without their colours.
+    """
     if ax is None:
         _, ax = plt.subplots(figsize=(6.0, 3.2), layout="constrained")
     tt = v.as_float_array(t, "t")
-    for name, s in speeds.items():
-        ax.plot(tt, v.as_float_array(s, name), label=name, lw=2)
+    for n, (name, s) in enumerate(speeds.items()):
+        st = CURVE_STYLES[n % len(CURVE_STYLES)]
+        ax.plot(tt, v.as_float_array(s, name), label=name, lw=2, color=st["color"], ls=st["ls"])
     ax.set_xlabel("t")
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
@@ -157,3 +206,59 @@ def plot_speed(t, speeds: dict, ax=None, ylabel="angular speed (rad per unit t)"
     if title:
         ax.set_title(title)
     return ax
+
+
+def alt_text_problem(alt: object) -> str | None:
+    """Why `alt` is not a usable text alternative for a figure, or None if it is.
+
+    A text alternative says in a sentence what the figure shows (for a reader who cannot see it):
+    a string of at least ALT_MIN_WORDS words, not a file name, not matplotlib's
+    ``<Figure size ...>`` and not nbconvert's "No description has been provided".
+    """
+    if not isinstance(alt, str):
+        kind = type(alt).__name__
+        return f"alt must be a string (a sentence on what the figure shows), got {kind}"
+    text = " ".join(alt.split())
+    low = text.lower()
+    if low.startswith("<figure") or "no description has been provided" in low:
+        return f"alt must describe the figure, not be a placeholder: {text!r}"
+    if len(text.split()) < ALT_MIN_WORDS:
+        return (
+            f"alt must be a sentence of at least {ALT_MIN_WORDS} words on what the figure shows "
+            f"(not its title), got {text!r}"
+        )
+    return None
+
+
+def show(alt: str, fig=None) -> None:
+    """Show a figure with its text alternative, in place of ``plt.show()``.
+
+    The figure is displayed as a PNG whose output metadata carries ``alt`` (``image/png`` ->
+    ``alt``), which nbconvert's pages and decks and the course website write into the image's
+    ``alt`` attribute; then it is closed, so that the inline backend does not show it again.
+
+    Parameters
+    ----------
+    alt : str
+        A sentence (at least ALT_MIN_WORDS words) on what the figure shows, for a reader who
+        cannot see it: what is drawn and what it shows, not the title again.
+    fig : matplotlib.figure.Figure, optional
+        The figure; by default pyplot's current one.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If `alt` is not such a sentence, or `fig` is not a figure.
+    """
+    from IPython.display import display
+    from matplotlib.figure import Figure
+
+    problem = alt_text_problem(alt)
+    if problem is not None:
+        raise (TypeError if not isinstance(alt, str) else ValueError)(problem)
+    if fig is None:
+        fig = plt.gcf()
+    elif not isinstance(fig, Figure):
+        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
+    display(fig, metadata={"image/png": {"alt": " ".join(alt.split())}})
+    plt.close(fig)

@@ -34,8 +34,13 @@ The HTML is made offline and deterministic: the link to Font Awesome on a CDN th
 puts in is removed and the buttons get plain-text symbols, the random element id becomes one
 derived from the demonstration's name and its frames, the frames are reduced to a palette of
 128 colours (about a third of the size) and the first frame is also the ``<img>``'s ``src``,
-so the figure shows even where scripts do not run. :func:`euler_frame_strip` and
-:func:`intrinsic_extrinsic_frame_strip` are static small multiples of the same pictures.
+so the figure shows even where scripts do not run. It is accessible too: each animation
+function writes a text alternative (its keyword-only ``alt`` replaces it), which is the
+``<img>``'s ``alt`` and the description of the wrapper ``<div role="group">`` (a visually hidden
+``<p class="rotlib-alt">``); the frame slider is named :data:`SLIDER_LABEL`, every button keeps
+its name. An :class:`Explorer`'s static PNG carries its own ``alt`` in the output's metadata.
+:func:`euler_frame_strip` and :func:`intrinsic_extrinsic_frame_strip` are static small multiples
+of the same pictures.
 """
 
 from __future__ import annotations
@@ -43,6 +48,7 @@ from __future__ import annotations
 import base64
 import functools
 import hashlib
+import html as _html
 import io
 import re
 from collections.abc import Callable
@@ -58,7 +64,7 @@ from ..calculus import integrate_angular_velocity
 from ..euler import euler_to_matrix
 from ..interpolate import lerp
 from ..quaternion import Quaternion
-from .core import AXIS_COLORS, draw_arc, draw_frame, set_equal_3d
+from .core import AXIS_COLORS, PALETTE, alt_text_problem, draw_arc, draw_frame, set_equal_3d
 from .derivative import INTEGRATOR_STYLES, derivative_integration_errors
 from .euler import LOCK_TOL, _axis_name, _frame_labels, _one_triple, euler_step_frames, plot_gimbal
 from .interpolation import INTERPOLATION_SCHEME_STYLES, _one_unit, interpolation_scheme_paths
@@ -97,7 +103,23 @@ NEAR_LOCK_SIGMA = 0.2
 
 _DEFAULT_ANGLES = np.radians([40.0, 50.0, 30.0])
 _GREY = ("0.6",) * 3
-_STATE_COLORS = {"locked": "tab:red", "near": "tab:orange", "free": "0.15"}
+_STATE_COLORS = {"locked": PALETTE["vermillion"], "near": PALETTE["orange"], "free": "0.15"}
+_STATE_MARKERS = {"locked": "X", "near": "D", "free": "o"}
+"""The marker at the current β has its own shape per level, not only its own colour."""
+SLIDER_LABEL = "frame of the animation"
+"""The accessible name of the animations' frame slider (matplotlib leaves it unlabelled)."""
+_HIDDEN = (
+    "position:absolute;width:1px;height:1px;margin:-1px;padding:0;overflow:hidden;"
+    "clip:rect(0,0,0,0);white-space:nowrap;border:0"
+)
+"""Visually hidden, read by screen readers: the text alternative takes no room on a slide."""
+
+
+def _checked_alt(alt: object, what: str) -> str:
+    problem = alt_text_problem(alt)
+    if problem is not None:
+        raise (TypeError if not isinstance(alt, str) else ValueError)(f"{what}: {problem}")
+    return " ".join(alt.split())
 
 
 # --- the widget -----------------------------------------------------------------------------------
@@ -129,6 +151,10 @@ class Explorer:
         ``draw(fig, state) -> dict``: draws the state into the empty figure, returns what it drew.
     figsize : (float, float)
         Inches; the figure is drawn at `dpi`.
+    alt : str, keyword-only
+        The text alternative of the static picture (a sentence on what the figure shows, checked
+        with :func:`rotlib.plot.alt_text_problem`), carried in the output's metadata
+        (``image/png`` -> ``alt``) like :func:`rotlib.plot.show`'s.
 
     Attributes
     ----------
@@ -152,9 +178,12 @@ class Explorer:
         draw: Callable[[Figure, dict], dict],
         figsize: tuple[float, float],
         dpi: float = 100,
+        *,
+        alt: str,
     ):
         import ipywidgets as widgets
 
+        self.alt = _checked_alt(alt, f"the {name} explorer's alt")
         self.name = name
         self.controls = dict(controls)
         self._state = state
@@ -203,14 +232,15 @@ class Explorer:
     def _on_change(self, change) -> None:
         self.update()
 
-    def _repr_mimebundle_(self, **kwargs) -> dict:
-        # the widget for JupyterLab, the static figure for every reader without widgets
+    def _repr_mimebundle_(self, **kwargs) -> tuple[dict, dict]:
+        # the widget for JupyterLab, the static figure (with its alt) for every reader without
+        # widgets; IPython takes (data, metadata)
         bundle = dict(self.widget._repr_mimebundle_(**kwargs))
         bundle["image/png"] = base64.b64encode(self.png).decode("ascii")
         bundle["text/plain"] = (
             f"<rotlib {self.name} explorer: run the notebook in JupyterLab to move its sliders>"
         )
-        return bundle
+        return bundle, {"image/png": {"alt": self.alt}}
 
 
 def _slider(widgets, description, value, lo, hi, step, fmt=".0f"):
@@ -256,8 +286,13 @@ def _quantized(png64: str) -> str:
     return base64.b64encode(buf.getvalue()).decode("ascii")
 
 
-def _offline_html(html: str, name: str) -> str:
-    """matplotlib's jshtml made offline and deterministic (see the module docstring)."""
+def _offline_html(html: str, name: str, alt: str) -> str:
+    """matplotlib's jshtml made offline, deterministic and accessible (see the module docstring).
+
+    The frame slider gets an accessible name (:data:`SLIDER_LABEL`), every button whose text is
+    a symbol an ``aria-label`` (its title), the first frame's ``<img>`` the text alternative
+    `alt`, and the wrapper ``role="group"`` with a name and `alt` as its description (a visually
+    hidden ``<p class="rotlib-alt">``)."""
     found = re.search(r'id="_anim_img([0-9a-f]+)"', html)
     if found is None:  # pragma: no cover - matplotlib changed its template
         raise RuntimeError("unexpected animation HTML: no _anim_img element")
@@ -275,18 +310,33 @@ def _offline_html(html: str, name: str) -> str:
     stable = f"{name}_{hashlib.sha256(html.replace(uid, '').encode()).hexdigest()[:12]}"
     html = html.replace(uid, stable)
     first = f'src="data:image/png;base64,{frames[0]}"' if frames else ""
-    html = html.replace(f'<img id="_anim_img{stable}">', f'<img id="_anim_img{stable}" {first}>')
+    said = _html.escape(alt, quote=True)
+    html = html.replace(
+        f'<img id="_anim_img{stable}">', f'<img id="_anim_img{stable}" {first} alt="{said}">'
+    )
+    html = html.replace('type="range"', f'type="range" aria-label="{SLIDER_LABEL}"')
+    html = re.sub(
+        r'<button title="([^"]*)"(?! aria-label)', r'<button title="\1" aria-label="\1"', html
+    )
+    n = len(frames)
     return (
-        f'<div class="rotlib-animation rotlib-animation-{name}" data-frames="{len(frames)}">\n'
+        f'<div class="rotlib-animation rotlib-animation-{name}" data-frames="{n}" role="group" '
+        f'aria-label="animation, {n} frames, with a frame slider and play buttons" '
+        f'aria-describedby="rotlib-alt-{stable}">\n'
+        f'<p class="rotlib-alt" id="rotlib-alt-{stable}" style="{_HIDDEN}">{said}</p>\n'
         f"{html}\n</div>"
     )
 
 
-def _animation(name: str, states: list, draw, figsize, fps: float, dpi: float = ANIMATION_DPI):
-    """FuncAnimation over the states, drawn by `draw`, as offline, deterministic HTML."""
+def _animation(
+    name: str, states: list, draw, figsize, fps: float, dpi: float = ANIMATION_DPI, *, alt: str
+):
+    """FuncAnimation over the states, drawn by `draw`, as offline, deterministic HTML; `alt` is
+    its text alternative (a sentence on what the animation shows)."""
     from IPython.display import HTML
     from matplotlib.animation import FuncAnimation
 
+    alt = _checked_alt(alt, f"the {name} animation's alt")
     fig = Figure(figsize=figsize, dpi=dpi)
 
     def frame(k):
@@ -297,7 +347,7 @@ def _animation(name: str, states: list, draw, figsize, fps: float, dpi: float = 
     anim = FuncAnimation(
         fig, frame, frames=len(states), init_func=lambda: [], interval=1000.0 / fps
     )
-    return HTML(_offline_html(anim.to_jshtml(fps=fps, default_mode="loop"), name))
+    return HTML(_offline_html(anim.to_jshtml(fps=fps, default_mode="loop"), name, alt))
 
 
 def _bare(ax, lim=1.05, elev=18, azim=-60, zoom=1.3, lift=0.0) -> None:
@@ -496,9 +546,11 @@ def draw_euler_explorer(fig: Figure, state: dict) -> dict:
     deg = np.degrees
     ax_s.plot(deg(betas), smin, color="0.3", lw=2.0, label="σ_min(J)")
     for b in state["lock_betas"]:
-        ax_s.axvline(deg(b), color="tab:red", lw=1.0, alpha=0.7)
+        ax_s.axvline(deg(b), color=PALETTE["vermillion"], lw=1.0, alpha=0.7, ls="--")
     color = _STATE_COLORS[state["level"]]
-    (marker,) = ax_s.plot([deg(ang[1])], [state["sigma_min"]], "o", ms=9, color=color)
+    (marker,) = ax_s.plot(
+        [deg(ang[1])], [state["sigma_min"]], _STATE_MARKERS[state["level"]], ms=9, color=color
+    )
     marker.set_gid("marker")
     lo, hi = deg(_beta_range(sq))
     ax_s.set_xlim(lo - 5, hi + 5)
@@ -564,7 +616,17 @@ def euler_explorer(seq: str = "ZXZ", angles: object = None) -> Explorer:
     def state(alpha, beta, gamma):
         return euler_explorer_state(np.radians([alpha, beta, gamma]), seq)
 
-    return Explorer(f"euler-{seq}", controls, state, draw_euler_explorer, figsize=(10.0, 3.8))
+    lock = "β = 0° or 180°" if sq.proper else "β = ±90°"
+    alt = (
+        f"Explorer of the '{seq}' angles at α, β, γ = {deg[0]:.0f}°, {deg[1]:.0f}°, "
+        f"{deg[2]:.0f}° (sliders in a live notebook): left the gimbal of three rings, middle the "
+        f"body frame over the grey world frame, right the smallest singular value of the map "
+        f"from angle rates to angular velocity against β, zero at the gimbal lock ({lock}), "
+        f"with a marker at the current β and a readout of how close the lock is."
+    )
+    return Explorer(
+        f"euler-{seq}", controls, state, draw_euler_explorer, figsize=(10.0, 3.8), alt=alt
+    )
 
 
 def _euler_path(sq, n: int) -> np.ndarray:
@@ -579,7 +641,7 @@ def _euler_path(sq, n: int) -> np.ndarray:
     return np.column_stack([alpha, beta, gamma])
 
 
-def euler_animation(seq: str = "ZXZ", n_frames: int = 13, fps: float = 3.0):
+def euler_animation(seq: str = "ZXZ", n_frames: int = 13, fps: float = 3.0, *, alt=None):
     r"""The Euler explorer without a kernel: β runs to the gimbal lock and back.
 
     An animation (HTML with its own slider and buttons) of :func:`draw_euler_explorer` along a
@@ -592,6 +654,9 @@ def euler_animation(seq: str = "ZXZ", n_frames: int = 13, fps: float = 3.0):
         Odd numbers put one frame exactly at the lock.
     fps : float
         Frames per second when playing.
+    alt : str, optional, keyword-only
+        The text alternative (a sentence on what the animation shows); default one written for
+        this animation, naming `seq` and where its lock is.
 
     Returns
     -------
@@ -609,7 +674,34 @@ def euler_animation(seq: str = "ZXZ", n_frames: int = 13, fps: float = 3.0):
     sq = parse_sequence(seq)
     n = _frame_count(n_frames)
     states = [euler_explorer_state(a, seq) for a in _euler_path(sq, n)]
-    return _animation(f"euler_{seq}", states, draw_euler_explorer, (8.0, 3.2), fps)
+    if alt is None:
+        start, lock = ("50°", "β = 0°") if sq.proper else ("30°", "β = 90°")
+        alt = (
+            f"The '{seq}' gimbal (left), the body frame (middle) and the smallest singular value "
+            f"of the map from angle rates to angular velocity against β (right), in {n} frames "
+            f"as β runs from {start} to the gimbal lock at {lock} and back, α and γ turning a "
+            f"little: at the lock rings 1 and 2 are coplanar, the smallest singular value falls "
+            f"to zero and the readout above says GIMBAL LOCK."
+        )
+    return _animation(f"euler_{seq}", states, draw_euler_explorer, (8.0, 3.2), fps, alt=alt)
+
+
+def _degrees(ang: np.ndarray) -> str:
+    return ", ".join(f"{np.degrees(x):.0f}°" for x in ang)
+
+
+def _sides_in_words(seq: str) -> str:
+    """Which panel turns about which axes (an extrinsic `seq` is drawn on the left)."""
+    twin = seq[::-1].swapcase()
+    if parse_sequence(seq).intrinsic:
+        return (
+            f"on the left intrinsic about the moving axes, on the right the extrinsic '{twin}' "
+            f"about the fixed axes with the angles in reverse order"
+        )
+    return (
+        f"on the left extrinsic about the fixed axes, on the right the intrinsic '{twin}' about "
+        f"the moving axes with the angles in reverse order"
+    )
 
 
 def _frame_count(n: object, least: int = 2) -> int:
@@ -804,7 +896,10 @@ def draw_intrinsic_extrinsic(fig: Figure, state: dict) -> dict:
     right = _draw_step_panel(ax_r, state["sides"][1], state["step"])
     s0, s1 = (side["seq"] for side in state["sides"])
     if state["step"] >= 3.0:
-        text, color = f"the same frame: '{s0}' with (α, β, γ) = '{s1}' with (γ, β, α)", "tab:green"
+        text, color = (
+            f"the same frame: '{s0}' with (α, β, γ) = '{s1}' with (γ, β, α)",
+            PALETTE["bluish green"],
+        )
     elif state["step"] == 0.0:
         text, color = "both start at the world frame xyz", "0.3"
     elif state["same"]:
@@ -861,8 +956,18 @@ def intrinsic_extrinsic_stepper(angles: object = None, seq: str = "ZXZ") -> Expl
     def state(step):
         return intrinsic_extrinsic_state(ang, seq, step)
 
+    alt = (
+        f"Stepper (a step slider 0 to 3 in a live notebook) at step 0: two panels show the world "
+        f"frame xyz from which '{seq}' with (α, β, γ) = ({_degrees(ang)}) is built step by step, "
+        f"{_sides_in_words(seq)}; after the third step both panels show the same frame."
+    )
     return Explorer(
-        f"steps-{seq}", {"step": step}, state, draw_intrinsic_extrinsic, figsize=(8.0, 3.6)
+        f"steps-{seq}",
+        {"step": step},
+        state,
+        draw_intrinsic_extrinsic,
+        figsize=(8.0, 3.6),
+        alt=alt,
     )
 
 
@@ -872,12 +977,15 @@ def intrinsic_extrinsic_animation(
     frames_per_step: int = 3,
     fps: float = 3.0,
     dpi: float = ANIMATION_DPI,
+    *,
+    alt=None,
 ):
     r"""The stepper without a kernel: the three steps on both sides, turned gradually.
 
     ``3 * frames_per_step + 2`` frames: the start, each step in `frames_per_step` parts, and
     the end held once more. `dpi` sets the frames' resolution: the picture is 7.2 × 3.3 inches,
-    so 120 gives 864 × 396 pixels, large enough to read on a slide.
+    so 120 gives 864 × 396 pixels, large enough to read on a slide. `alt` (keyword-only) is the
+    text alternative; by default one written for this animation.
 
     Returns
     -------
@@ -897,7 +1005,17 @@ def intrinsic_extrinsic_animation(
     m = _frame_count(frames_per_step, 1)
     steps = list(np.linspace(0.0, 3.0, 3 * m + 1)) + [3.0]
     states = [intrinsic_extrinsic_state(ang, seq, s) for s in steps]
-    return _animation(f"steps_{seq}", states, draw_intrinsic_extrinsic, (7.2, 3.3), fps, dpi)
+    if alt is None:
+        alt = (
+            f"Two frames built side by side from the world frame xyz in {len(states)} frames: "
+            f"'{seq}' with (α, β, γ) = ({_degrees(ang)}), {_sides_in_words(seq)}; each step "
+            f"turns gradually about its axis, drawn as a thick line with the arc turned so far "
+            f"and the frame before it dashed; in between the two frames differ, after the third "
+            f"step they are the same frame."
+        )
+    return _animation(
+        f"steps_{seq}", states, draw_intrinsic_extrinsic, (7.2, 3.3), fps, dpi, alt=alt
+    )
 
 
 def intrinsic_extrinsic_frame_strip(angles: object = None, seq: str = "ZXZ", size: float = 2.2):
@@ -933,7 +1051,7 @@ def intrinsic_extrinsic_frame_strip(angles: object = None, seq: str = "ZXZ", siz
 # --- 3. slerp explorer ----------------------------------------------------------------------------
 
 SLERP_EXPLORER_SCHEMES = ("lerp", "nlerp", "slerp", "axis-angle lerp", "axis-angle slerp")
-_LERP_STYLE = {"color": "tab:red", "ls": ":", "marker": "v"}
+_LERP_STYLE = {"color": PALETTE["vermillion"], "ls": ":", "marker": "v"}
 
 
 def _style(name: str) -> dict:
@@ -1135,13 +1253,29 @@ def slerp_explorer(q0: Quaternion | None = None, q1: Quaternion | None = None, t
     def state(t):
         return slerp_explorer_state(q0, q1, t)
 
-    return Explorer("slerp", {"t": control}, state, draw_slerp_explorer, figsize=(9.6, 4.2))
+    alt = (
+        f"Explorer of five interpolations between two rotations at t = {control.value:.2f} (a t "
+        "slider in a live notebook): above, lerp (normalised), nlerp, slerp, axis-angle lerp and "
+        "axis-angle slerp each as an aircraft and its frame, the start frame dashed; below, each "
+        "one's angular speed against t, with a marker on every curve at the current t: slerp's "
+        "speed is constant, the others' vary."
+    )
+    return Explorer(
+        "slerp", {"t": control}, state, draw_slerp_explorer, figsize=(9.6, 4.2), alt=alt
+    )
 
 
 def slerp_animation(
-    q0: Quaternion | None = None, q1: Quaternion | None = None, n_frames: int = 13, fps=3.0
+    q0: Quaternion | None = None,
+    q1: Quaternion | None = None,
+    n_frames: int = 13,
+    fps=3.0,
+    *,
+    alt=None,
 ):
     r"""The slerp explorer without a kernel: t from 0 to 1 in `n_frames` equal steps.
+
+    `alt` (keyword-only) is the text alternative; by default one written for this animation.
 
     Returns
     -------
@@ -1160,7 +1294,15 @@ def slerp_animation(
         q1 = d1 if q1 is None else q1
     n = _frame_count(n_frames)
     states = [slerp_explorer_state(q0, q1, t) for t in np.linspace(0.0, 1.0, n)]
-    return _animation("slerp", states, draw_slerp_explorer, (8.0, 3.6), fps)
+    if alt is None:
+        alt = (
+            f"Five interpolations from q0 to q1 as t runs from 0 to 1 in {n} frames: above, lerp "
+            "(normalised), nlerp, slerp, axis-angle lerp and axis-angle slerp each as an aircraft "
+            "and its frame turning from the dashed start frame to the end; below, each one's "
+            "angular speed against t, with a marker on every curve moving with t: slerp's speed "
+            "is constant, the others' vary."
+        )
+    return _animation("slerp", states, draw_slerp_explorer, (8.0, 3.6), fps, alt=alt)
 
 
 # --- 4. integrator explorer -----------------------------------------------------------------------
@@ -1299,14 +1441,18 @@ def draw_integrator_explorer(fig: Figure, state: dict) -> dict:
     errors, norms, markers = {}, {}, {}
     for label in INTEGRATOR_METHODS:
         st = INTEGRATOR_STYLES[label]
-        (e,) = ax_e.semilogy(t[1:], np.maximum(state["error"][label][1:], 1e-17), color=st["color"])
+        (e,) = ax_e.semilogy(
+            t[1:], np.maximum(state["error"][label][1:], 1e-17), color=st["color"], ls=st["ls"]
+        )
         e.set_gid(f"error-{label}")
         errors[label] = e
-        (m,) = ax_n.plot(t, state["norm"][label], color=st["color"], lw=1.8, label=label)
+        (m,) = ax_n.plot(
+            t, state["norm"][label], color=st["color"], ls=st["ls"], lw=1.8, label=label
+        )
         m.set_gid(f"norm-{label}")
         norms[label] = m
         sweep = state["sweep"]
-        ax_h.loglog(sweep["h"], sweep[label], color=st["color"], lw=1.2, alpha=0.6)
+        ax_h.loglog(sweep["h"], sweep[label], color=st["color"], ls=st["ls"], lw=1.2, alpha=0.6)
         (mk,) = ax_h.loglog(
             [state["h"]],
             [max(state["largest"][label], 1e-17)],
@@ -1410,8 +1556,20 @@ def integrator_explorer(
         n = round(t_end / h)
         return integrator_explorer_state(n, q0, precession, spin, t_end)
 
+    alt = (
+        f"Explorer of four integrators of the quaternion derivative (explicit Euler, Euler "
+        f"renormalised, RK4, the exponential map) on a precessing spin over {t_end:g} s, at step "
+        f"size h = {t_end / n_steps:.3g} s (a step-size slider in a live notebook): left each "
+        f"one's error against the exact q(t) along t, middle |q| along t, where explicit Euler's "
+        f"grows above 1, right the largest error against h with a marker at the current h."
+    )
     return Explorer(
-        "integrator", {"h": control}, state, draw_integrator_explorer, figsize=(10.0, 3.6)
+        "integrator",
+        {"h": control},
+        state,
+        draw_integrator_explorer,
+        figsize=(10.0, 3.6),
+        alt=alt,
     )
 
 
@@ -1422,11 +1580,14 @@ def integrator_animation(
     t_end: float = 2.0,
     steps=INTEGRATOR_STEPS,
     fps: float = 2.0,
+    *,
+    alt=None,
 ):
     r"""The integrator explorer without a kernel: one frame per step size, coarse to fine.
 
     Parameters are those of :func:`integrator_explorer_state`; `steps` are the numbers of steps
-    of the frames (and of the error-against-h curves).
+    of the frames (and of the error-against-h curves); `alt` (keyword-only) is the text
+    alternative, by default one written for this animation.
 
     Returns
     -------
@@ -1442,4 +1603,13 @@ def integrator_animation(
     """
     steps = tuple(int(n) for n in steps)
     states = [integrator_explorer_state(n, q0, precession, spin, t_end, steps) for n in steps]
-    return _animation("integrator", states, draw_integrator_explorer, (8.0, 3.2), fps)
+    if alt is None:
+        alt = (
+            f"Four integrators of the quaternion derivative (explicit Euler, Euler renormalised, "
+            f"RK4, the exponential map) on a precessing spin, one frame per step size from "
+            f"h = {t_end / steps[0]:.3g} s down to {t_end / steps[-1]:.3g} s ({len(steps)} "
+            f"frames): left each one's error against the exact q(t) along t, middle |q| along "
+            f"t, right the largest error against h with a marker at the current h; the errors "
+            f"shrink with h, and explicit Euler's |q| grows above 1."
+        )
+    return _animation("integrator", states, draw_integrator_explorer, (8.0, 3.2), fps, alt=alt)

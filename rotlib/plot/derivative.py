@@ -19,7 +19,7 @@ from matplotlib.ticker import NullFormatter
 from .. import _validate as v
 from ..calculus import integrate_angular_velocity
 from ..quaternion import Quaternion
-from .core import AXIS_COLORS, draw_frame, draw_vector, new_axes
+from .core import AXIS_COLORS, CURVE_STYLES, PALETTE, draw_frame, draw_vector, new_axes
 
 __all__ = [
     "INTEGRATOR_STYLES",
@@ -31,12 +31,17 @@ __all__ = [
 ]
 
 INTEGRATOR_STYLES = {
-    "Euler": {"color": "tab:red", "marker": "o"},
-    "Euler, renormalised": {"color": "tab:orange", "marker": "s"},
-    "RK4": {"color": "tab:blue", "marker": "^"},
-    "exp": {"color": "tab:purple", "marker": "D"},
+    "Euler": {"color": PALETTE["vermillion"], "ls": "-", "marker": "o"},
+    "Euler, renormalised": {"color": PALETTE["orange"], "ls": "--", "marker": "s"},
+    "RK4": {"color": PALETTE["blue"], "ls": "-.", "marker": "^"},
+    "exp": {"color": PALETTE["reddish purple"], "ls": ":", "marker": "D"},
 }
-"""Line styles of the integrators in the figures (other names get matplotlib's defaults)."""
+"""Colour, line style and marker of the integrators in the figures (other names get those of
+:data:`rotlib.plot.CURVE_STYLES`, in order)."""
+
+
+def _integrator_style(label: str, n: int) -> dict:
+    return INTEGRATOR_STYLES.get(label, CURVE_STYLES[n % len(CURVE_STYLES)])
 
 
 def spinning_frame_data(q0, omega, t_now: float, n: int = 90) -> dict:
@@ -176,11 +181,9 @@ def plot_integration_errors(errors: dict, slopes: dict | None = None, ax=None, t
     if ax is None:
         _, ax = plt.subplots(figsize=(6.4, 4.0), layout="constrained")
     h = errors["h"]
-    for label, err in errors.items():
-        if label == "h":
-            continue
+    for n, (label, err) in enumerate((k, e) for k, e in errors.items() if k != "h"):
         name = label if not slopes or label not in slopes else f"{label}, slope {slopes[label]:.1f}"
-        ax.loglog(h, err, label=name, lw=1.8, ms=5, **INTEGRATOR_STYLES.get(label, {}))
+        ax.loglog(h, err, label=name, lw=1.8, ms=5, **_integrator_style(label, n))
     ax.set_xticks(h, [f"{x:g}" for x in h])  # the step sizes themselves, not powers of ten
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("step size h (s)")
@@ -211,13 +214,22 @@ def plot_norm_drift(t, norms: dict, title=None):
     """
     tt = v.as_float_array(t, "t")
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.6), layout="constrained")
-    for label, n in norms.items():
+    for k, (label, n) in enumerate(norms.items()):
         nn = v.as_float_array(n, label)
-        style = INTEGRATOR_STYLES.get(label, {})
-        a1.plot(tt, nn, label=label, lw=1.8, color=style.get("color"))
+        style = _integrator_style(label, k)
+        a1.plot(tt, nn, label=label, lw=1.8, color=style["color"], ls=style["ls"])
         dev = np.abs(nn - 1.0)
         if np.any(dev > 0):  # exactly 1 everywhere has nothing to show on a log scale
-            a2.semilogy(tt[dev > 0], dev[dev > 0], ".", ms=2, label=label, color=style.get("color"))
+            keep = dev > 0
+            a2.semilogy(
+                tt[keep],
+                dev[keep],
+                style["marker"],
+                ms=3,
+                ls="none",
+                label=label,
+                color=style["color"],
+            )
     a1.set_ylabel("|q|")
     a2.set_ylabel("| |q| − 1 |")
     for a in (a1, a2):

@@ -19,7 +19,7 @@ import numpy as np
 from ..axis_angle import matrix_to_axis_angle
 from ..interpolate import axis_angle_lerp, axis_angle_slerp, lerp, nlerp, slerp
 from ..quaternion import Quaternion
-from .core import AXIS_COLORS, draw_frame, set_equal_3d
+from .core import AXIS_COLORS, CURVE_STYLES, PALETTE, draw_frame, set_equal_3d
 from .tait_bryan import draw_aircraft
 
 __all__ = [
@@ -34,11 +34,15 @@ __all__ = [
 ]
 
 INTERPOLATION_SCHEME_STYLES = {
-    "slerp": {"color": "tab:purple", "ls": "-", "marker": "^"},
-    "nlerp": {"color": "tab:orange", "ls": "-", "marker": "o"},
-    "axis-angle lerp": {"color": "tab:olive", "ls": "--", "marker": "s"},
-    "axis-angle slerp": {"color": "tab:cyan", "ls": "--", "marker": "D"},
-    "Euler ZYX, linear": {"color": "tab:brown", "ls": ":", "marker": "v"},
+    "slerp": {"color": PALETTE["reddish purple"], "ls": "-", "marker": "^"},
+    "nlerp": {"color": PALETTE["orange"], "ls": "--", "marker": "o"},
+    "axis-angle lerp": {"color": PALETTE["bluish green"], "ls": "-.", "marker": "s"},
+    "axis-angle slerp": {
+        "color": PALETTE["sky blue"],
+        "ls": (0, (3, 1, 1, 1, 1, 1)),
+        "marker": "D",
+    },
+    "Euler ZYX, linear": {"color": PALETTE["black"], "ls": ":", "marker": "v"},
 }
 """Colour, line style and marker of each interpolation scheme, the same in every figure."""
 
@@ -394,13 +398,15 @@ def plot_lerp_chord(alpha: float = np.pi / 2, n: int = 9, alphas=None):
     )
     s = np.linspace(-0.15, al + 0.15, 200)
     ax.plot(np.cos(s), np.sin(s), color="0.6", lw=1.0)
-    ax.plot(*points["lerp"].T, "-", color="tab:red", lw=1.0)
+    ax.plot(*points["lerp"].T, "-", color=PALETTE["vermillion"], lw=1.0)
     for (x0, y0), (x1, y1) in zip(points["lerp"], points["nlerp"], strict=True):
         ax.plot([0.0, x1], [0.0, y1], color="0.85", lw=0.7, zorder=0)
-        ax.plot([x0], [y0], "o", color="tab:red", ms=5)
-    ax.plot(*points["nlerp"].T, "o", color="tab:orange", ms=9, mfc="none", mew=2, label="nlerp")
-    ax.plot(*points["slerp"].T, "^", color="tab:purple", ms=5, label="slerp")
-    ax.plot([], [], "o", color="tab:red", ms=5, label="lerp (the chord)")
+        ax.plot([x0], [y0], "s", color=PALETTE["vermillion"], ms=4)
+    ax.plot(
+        *points["nlerp"].T, "o", color=PALETTE["orange"], ms=9, mfc="none", mew=2, label="nlerp"
+    )
+    ax.plot(*points["slerp"].T, "^", color=PALETTE["reddish purple"], ms=5, label="slerp")
+    ax.plot([], [], "s", color=PALETTE["vermillion"], ms=4, label="lerp (the chord)")
     ax.text(1.04, -0.08, "$q_0$", fontsize=12)
     ax.text(1.06 * np.cos(al), 1.06 * np.sin(al) + 0.02, "$q_1$", fontsize=12)
     ax.set_aspect("equal")
@@ -413,11 +419,13 @@ def plot_lerp_chord(alpha: float = np.pi / 2, n: int = 9, alphas=None):
     ax.grid(alpha=0.3)
     norms = {}
     tf = np.linspace(0.0, 1.0, 201)
-    for a_k in al_list:
+    for k, a_k in enumerate(al_list):
         qk = Quaternion(np.cos(a_k), np.sin(a_k), 0.0, 0.0)
         nk = lerp(q0, qk, tf).norm()
         norms[float(a_k)] = (tf, nk)
-        ax2.plot(tf, nk, lw=2, label=rf"$\alpha$ = {np.degrees(a_k):.0f}°")
+        st = CURVE_STYLES[k % len(CURVE_STYLES)]
+        label = rf"$\alpha$ = {np.degrees(a_k):.0f}°"
+        ax2.plot(tf, nk, lw=2, color=st["color"], ls=st["ls"], label=label)
     ax2.set_xlabel("t")
     ax2.set_ylabel(r"$|(1-t)\,q_0 + t\,q_1|$")
     ax2.set_ylim(0.0, 1.05)
@@ -474,8 +482,8 @@ def plot_short_and_long_way(
     _no_tick_labels(ax)
     ax.view_init(elev=elev, azim=azim)
     styles = {
-        "short": ("tab:purple", "-", "with the flip (shortest=True)"),
-        "long": ("tab:red", "--", "without the flip (shortest=False)"),
+        "short": (PALETTE["reddish purple"], "-", "with the flip (shortest=True)"),
+        "long": (PALETTE["vermillion"], "--", "without the flip (shortest=False)"),
     }
     for key, (color, ls, label) in styles.items():
         ax.plot(*data[key]["tip"].T, color=color, ls=ls, lw=2.2, label=label)

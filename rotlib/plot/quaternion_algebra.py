@@ -17,7 +17,7 @@ import numpy as np
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
 from ..quaternion import Quaternion
-from .core import AXIS_COLORS
+from .core import AXIS_COLORS, PALETTE_LIGHT
 
 __all__ = [
     "plot_left_right_matrices",
@@ -28,7 +28,8 @@ __all__ = [
 
 UNIT_NAMES = ("1", "i", "j", "k")
 _COMPONENT_NAMES = ("s", "u_x", "u_y", "u_z")
-_SIGN_COLORS = {1: "#f4c7a1", -1: "#a9c8e8"}  # light orange for +, light blue for -
+# light orange for +, light sky blue for - (the cells' text carries the sign as well)
+_SIGN_COLORS = {1: PALETTE_LIGHT["light orange"], -1: PALETTE_LIGHT["light sky blue"]}
 
 
 def _basis() -> np.ndarray:

@@ -18,7 +18,7 @@ import numpy as np
 from .. import _validate as v
 from ..axis_angle import axis_angle_to_matrix
 from ..quaternion import Quaternion
-from .core import draw_arc, draw_vector, set_equal_3d
+from .core import PALETTE, draw_arc, draw_vector, set_equal_3d
 
 __all__ = [
     "half_angle_turn",
@@ -111,16 +111,22 @@ def plot_half_angle(vec, axis, alpha, elev: float = 20, azim: float = -60):
         "",
         xy=(np.cos(al), np.sin(al)),
         xytext=(0, 0),
-        arrowprops={"arrowstyle": "->", "color": "tab:purple", "lw": 2},
+        arrowprops={"arrowstyle": "->", "color": PALETTE["reddish purple"], "lw": 2},
     )
     ta = np.linspace(0, al, 40)
-    ax2.plot(0.3 * np.cos(ta), 0.3 * np.sin(ta), color="tab:purple", lw=1.5)
-    ax2.text(0.36 * np.cos(al / 2), 0.36 * np.sin(al / 2), "α", color="tab:purple", fontsize=13)
+    ax2.plot(0.3 * np.cos(ta), 0.3 * np.sin(ta), color=PALETTE["reddish purple"], lw=1.5)
+    ax2.text(
+        0.36 * np.cos(al / 2),
+        0.36 * np.sin(al / 2),
+        "α",
+        color=PALETTE["reddish purple"],
+        fontsize=13,
+    )
     ax2.text(
         np.cos(al) + 0.04,
         np.sin(al) + 0.04,
         r"$q = (\cos\alpha, \sin\alpha\, a)$",
-        color="tab:purple",
+        color=PALETTE["reddish purple"],
         fontsize=11,
     )
     ax2.set_xlabel("s  (scalar part)")
@@ -134,14 +140,14 @@ def plot_half_angle(vec, axis, alpha, elev: float = 20, azim: float = -60):
     ax3.view_init(elev=elev, azim=azim)
     a, vv, vr = d["a"], d["v"], d["v_rot"]
     draw_vector(ax3, 1.1 * a, color="k", label="$a$")
-    draw_vector(ax3, vv, color="tab:orange")
-    ax3.text(*(1.1 * vv - 0.2 * a), "$v$", color="tab:orange", fontsize=12)
-    draw_vector(ax3, vr, color="tab:purple", label="$R_q(p)$")
+    draw_vector(ax3, vv, color=PALETTE["orange"])
+    ax3.text(*(1.1 * vv - 0.2 * a), "$v$", color=PALETTE["orange"], fontsize=12)
+    draw_vector(ax3, vr, color=PALETTE["reddish purple"], label="$R_q(p)$")
     centre = (vv @ a) * a
     draw_arc(
         ax3, a, vv - centre, 2 * np.pi, center=centre, color="0.5", lw=0.8, ls=":", arrow=False
     )
-    draw_arc(ax3, a, vv - centre, d["turn"], center=centre, color="tab:purple", lw=1.5)
+    draw_arc(ax3, a, vv - centre, d["turn"], center=centre, color=PALETTE["reddish purple"], lw=1.5)
     for lab in ("x", "y", "z"):
         getattr(ax3, f"set_{lab}ticklabels")([])
     ax3.set_title(f"the vector turns by 2α = {np.degrees(d['turn']):.0f}°", fontsize=11)
@@ -180,12 +186,14 @@ def plot_double_cover(n: int = 721):
     fig, (ax1, ax2) = plt.subplots(
         1, 2, figsize=(10.0, 4.0), layout="constrained", gridspec_kw={"width_ratios": [1.6, 1]}
     )
-    ax1.plot(deg, q.s, color="tab:purple", lw=2.5, label=r"$s = \cos\alpha$ (of q)")
-    ax1.plot(deg, q.u[:, 2], color="tab:blue", lw=2, ls="--", label=r"$u_z = \sin\alpha$ (of q)")
+    ax1.plot(deg, q.s, color=PALETTE["reddish purple"], lw=2.5, label=r"$s = \cos\alpha$ (of q)")
+    ax1.plot(
+        deg, q.u[:, 2], color=PALETTE["blue"], lw=2, ls="--", label=r"$u_z = \sin\alpha$ (of q)"
+    )
     ax1.plot(
         deg,
         x_rot[:, 0],
-        color="tab:red",
+        color=PALETTE["vermillion"],
         lw=1.5,
         ls=":",
         label=r"$\cos\theta$ = x coordinate of $R_q(x)$",
@@ -302,27 +310,28 @@ def plot_quaternion_from_matrix_error(ax=None, n: int = 61, axis=(1.0, 2.0, 2.0)
     ax.loglog(
         delta,
         np.maximum(errors["trace formula"], floor),
-        color="tab:red",
+        color=PALETTE["vermillion"],
         lw=2,
         label=r"trace formula  $s = \frac{1}{2}\sqrt{1 + \mathrm{tr}\,R}$, $u = (R - R^T)^\vee/4s$",
     )
     ax.loglog(
         delta,
         np.maximum(errors["rl.Quaternion.from_matrix"], floor),
-        color="tab:blue",
+        color=PALETTE["blue"],
         lw=2,
+        ls="--",
         label="rl.Quaternion.from_matrix (largest-component branch)",
     )
     eps = np.finfo(float).eps
     ax.loglog(delta, eps / delta**2, color="0.5", lw=1, ls=":", label="ε / δ²")
     nan = np.isnan(errors["trace formula"])
     if nan.any():
-        ax.axvspan(delta[0], delta[nan][-1], color="tab:red", alpha=0.12, lw=0)
+        ax.axvspan(delta[0], delta[nan][-1], color=PALETTE["vermillion"], alpha=0.12, lw=0)
         ax.text(
             delta[0] * 2,
             1e-3,
             "trace formula:\nNaN here\n(1 + tr R ≤ 0\nafter rounding)",
-            color="tab:red",
+            color=PALETTE["vermillion"],
             fontsize=9,
         )
     ax.set_xlabel("δ = π − θ  (rad): distance of the rotation angle from 180°")

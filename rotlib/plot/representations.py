@@ -21,6 +21,7 @@ from ..euler import euler_to_matrix
 from ..interpolate import axis_angle_slerp, slerp
 from ..matrices import rot_x, rot_z
 from ..quaternion import Quaternion
+from .core import CURVE_STYLES, PALETTE
 
 __all__ = [
     "REPRESENTATION_COLORS",
@@ -34,14 +35,16 @@ __all__ = [
 ]
 
 REPRESENTATION_COLORS = {
-    "Euler angles": "tab:orange",
-    "axis-angle": "tab:purple",
-    "quaternion": "tab:blue",
-    "matrix": "tab:gray",
+    "Euler angles": PALETTE["orange"],
+    "axis-angle": PALETTE["reddish purple"],
+    "quaternion": PALETTE["blue"],
+    "matrix": "0.45",
 }
 """One colour per representation, the same in every figure of notebook 09."""
 
 _KINDS = ("trig", "sqrt", "div", "mul", "add")
+_HATCHES = ("", "///", "...", "\\\\", "xx", "++", "--")
+"""Hatching of the bars of :func:`plot_operation_costs`, one per kind (not told by colour alone)."""
 
 
 def _color(name: str) -> str:
@@ -49,7 +52,7 @@ def _color(name: str) -> str:
     for key, col in REPRESENTATION_COLORS.items():
         if key.lower().split()[0].startswith(first) and first:
             return col
-    return "tab:pink"
+    return PALETTE["vermillion"]
 
 
 def plot_operation_costs(costs: dict, kinds=_KINDS, ax=None, title="Operations per rotation"):
@@ -83,16 +86,24 @@ def plot_operation_costs(costs: dict, kinds=_KINDS, ax=None, title="Operations p
     y = np.arange(len(tasks))
     h = 0.8 / len(kinds)
     colors = {
-        "trig": "tab:red",
-        "sqrt": "tab:orange",
-        "div": "tab:olive",
-        "mul": "tab:blue",
-        "add": "tab:cyan",
+        "trig": PALETTE["vermillion"],
+        "sqrt": PALETTE["orange"],
+        "div": PALETTE["bluish green"],
+        "mul": PALETTE["blue"],
+        "add": PALETTE["sky blue"],
     }
     for n, kind in enumerate(kinds):
         vals = [costs[t].get(kind, 0) for t in tasks]
+        fallback = CURVE_STYLES[n % len(CURVE_STYLES)]["color"]
         bars = ax.barh(
-            y - 0.4 + (n + 0.5) * h, vals, height=h, label=kind, color=colors.get(kind, None)
+            y - 0.4 + (n + 0.5) * h,
+            vals,
+            height=h,
+            label=kind,
+            color=colors.get(kind, fallback),
+            hatch=_HATCHES[n % len(_HATCHES)],
+            edgecolor="0.15",
+            lw=0.5,
         )
         for bar, val in zip(bars, vals, strict=True):
             if val:
@@ -293,14 +304,14 @@ def plot_composition_drift(drift: dict, ax=None):
         _, ax = plt.subplots(figsize=(7.5, 3.6), layout="constrained")
     steps = drift["steps"]
     styles = {
-        "matrix": ("matrix: max |RᵀR − I|", "-"),
-        "quaternion": ("quaternion: max ||q| − 1|", "-"),
-        "matrix renormalised": ("matrix, Gram-Schmidt each step", ":"),
-        "quaternion renormalised": ("quaternion, q/|q| each step", ":"),
+        "matrix": ("matrix: max |RᵀR − I|", "-", "o"),
+        "quaternion": ("quaternion: max ||q| − 1|", "--", "s"),
+        "matrix renormalised": ("matrix, Gram-Schmidt each step", ":", "o"),
+        "quaternion renormalised": ("quaternion, q/|q| each step", "-.", "s"),
     }
-    for key, (label, ls) in styles.items():
+    for key, (label, ls, marker) in styles.items():
         vals = np.maximum(drift[key], 1e-17)  # an exact 0 would vanish from a log plot
-        ax.loglog(steps, vals, ls, marker="o", ms=3, lw=2, color=_color(key), label=label)
+        ax.loglog(steps, vals, ls=ls, marker=marker, ms=3, lw=2, color=_color(key), label=label)
     ax.set_xlabel("number of composed rotations")
     ax.set_ylabel("distance from a rotation")
     ax.grid(alpha=0.3, which="both")

@@ -24,7 +24,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from .. import _validate as v
 from .._conventions import AXES, parse_sequence
 from ..matrices import rot_axis
-from .core import AXIS_COLORS, draw_arc, draw_frame, set_equal_3d
+from .core import AXIS_COLORS, PALETTE, draw_arc, draw_frame, set_equal_3d
 
 __all__ = [
     "aircraft_polygons",
@@ -41,6 +41,8 @@ __all__ = [
 ]
 
 _E = np.eye(3)
+_RING_STYLES = ("-", (0, (4, 1.5)), (0, (1, 1.2)))
+"""Line styles of rings 1, 2, 3 (solid, dashed, dotted): told apart without their colours."""
 
 
 def _tait_bryan(seq: object) -> tuple[int, int, int]:
@@ -287,7 +289,8 @@ def draw_gimbal(
     """Draw the gimbal of :func:`gimbal_rings`: three rings in the colours of their axes.
 
     Ring 1 turns about the first axis of `seq` and is drawn in that axis' colour (z blue for
-    ZYX), ring 2 in the colour of the second axis, ring 3 of the third. Black segments are the
+    ZYX), ring 2 in the colour of the second axis, ring 3 of the third; ring 1 solid, ring 2
+    dashed, ring 3 dotted (so the legend tells them apart without colour). Black segments are the
     axles; `names` (three strings) label the rings in a legend; the aircraft sits inside ring 3.
 
     Returns
@@ -302,7 +305,12 @@ def draw_gimbal(
     for n, (ring, letter) in enumerate(zip(rings, (i, j, k), strict=True)):
         label = None if names is None else names[n]
         (line,) = ax.plot(
-            *ring["points"].T, color=AXIS_COLORS[letter], lw=4.0, alpha=0.9, label=label
+            *ring["points"].T,
+            color=AXIS_COLORS[letter],
+            lw=4.0,
+            alpha=0.9,
+            ls=_RING_STYLES[n],
+            label=label,
         )
         lines.append(line)
         a, r_in, r_out = ring["axis"], ring["radius"], outer[n]
@@ -501,25 +509,27 @@ def plot_gimbal_singular_values(
         ax.set_ylim(0.0, 1.7)
         ax.set_xlabel("middle angle $\\beta$")
         ax.grid(alpha=0.3)
-    for m, style in zip(range(3), ("-", "--", "-"), strict=True):
+    for m, style in zip(range(3), (":", "--", "-"), strict=True):
         lw = 2.5 if m == 2 else 1.5
         axs[0].plot(
             beta,
             sig[:, m],
             style,
             lw=lw,
-            color=("0.5", "0.5", "C3")[m],
+            color=("0.5", "0.5", PALETTE["vermillion"])[m],
             label=("largest", "middle", "smallest")[m],
         )
     axs[0].set_ylabel("singular value of $J$")
     axs[0].set_title(f"{seq}: the three singular values", fontsize=11)
     axs[0].legend(loc="upper center", fontsize=9, frameon=False, ncol=3)
-    axs[1].plot(beta, sig[:, 2], lw=2.5, color="C3", label=f"{seq} (Tait-Bryan)")
-    axs[1].plot(beta, sig_cmp, "--", lw=2.0, color="C0", label=f"{compare} (notebook 02)")
+    axs[1].plot(beta, sig[:, 2], lw=2.5, color=PALETTE["vermillion"], label=f"{seq} (Tait-Bryan)")
+    axs[1].plot(
+        beta, sig_cmp, "--", lw=2.0, color=PALETTE["blue"], label=f"{compare} (notebook 02)"
+    )
     for b in (-np.pi / 2, np.pi / 2):
-        axs[1].axvline(b, color="C3", lw=0.8, alpha=0.6)
+        axs[1].axvline(b, color=PALETTE["vermillion"], lw=0.8, alpha=0.6)
     for b in (-np.pi, 0.0, np.pi):
-        axs[1].axvline(b, color="C0", lw=0.8, alpha=0.6, linestyle="--")
+        axs[1].axvline(b, color=PALETTE["blue"], lw=0.8, alpha=0.6, linestyle="--")
     axs[1].set_ylabel("smallest singular value")
     axs[1].set_title("the lock: smallest singular value 0", fontsize=11)
     axs[1].legend(loc="upper center", fontsize=9, frameon=False, ncol=2)
