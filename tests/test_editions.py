@@ -323,3 +323,33 @@ def test_the_teaching_plan_in_00_gives_each_lessons_minutes_and_slides():
         (row,) = [line for line in plan.splitlines() if f"]({path.name})" in line]
         cols = [c.strip() for c in row.strip("|").split("|")]
         assert cols[2:4] == [str(minutes), str(main_path_slides(nb["cells"]))], row
+
+
+def _boxes(path: Path) -> tuple[int, int]:
+    """(Erratum boxes, Note boxes) of a notebook (CONTRIBUTING.md: alert-warning, alert-info)."""
+    text = "".join(
+        "".join(c["source"]) for c in ed.read(path)["cells"] if c["cell_type"] == "markdown"
+    )
+    errata = len(re.findall(r'class="alert alert-warning">\s*<b>Erratum', text))
+    notes = len(re.findall(r'class="alert alert-info">\s*<b>Note', text))
+    return errata, notes
+
+
+def test_the_instructors_erratum_and_note_tables_in_00_count_each_notebooks_boxes():
+    # 00's tables (tag `instructor`) are what an instructor reads before the course: a box added
+    # to or removed from a notebook must show there
+    tables = "\n".join(
+        "".join(c["source"])
+        for c in ed.read(ROOT / "notebooks" / "00_index.ipynb")["cells"]
+        if ed.is_instructor_only(c)
+    )
+    rows = re.findall(r"^\| (0[1-9]) \| ([^|]+) \|", tables, re.M)
+    errata_rows = [nb for nb, second in rows if not second.strip().isdigit()]
+    note_rows = {nb: int(second) for nb, second in rows if second.strip().isdigit()}
+    counted = {p.stem[:2]: _boxes(p) for p in sorted((ROOT / "notebooks").glob("0[1-9]_*.ipynb"))}
+    assert {nb: errata_rows.count(nb) for nb in counted} == {
+        nb: e for nb, (e, _) in counted.items()
+    }
+    assert note_rows == {nb: n for nb, (_, n) in counted.items() if n}
+    total_e, total_n = (sum(x) for x in zip(*counted.values(), strict=True))
+    assert f"**{total_e} errata**" in tables and f"**{total_n} notes**" in tables
