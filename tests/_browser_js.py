@@ -126,8 +126,10 @@ SLIDESHOW_SETTLED = r"""
 # images, canvases and SVG, and of typeset mathematics (the drawn math inside mjx-container or
 # MathJax 2's span, not the full-width display block around it), each cut to what its overflow
 # boxes (scrolled outputs, editors, overflow: hidden) let show, compared with `frame` (the slide
-# in the viewport). Text the slideshow hides (display: none, visibility: hidden, speaker notes) is
-# left out; text scrolled or clipped out of sight counts as cut off, on the side where it went.
+# in the viewport). Text the slideshow hides (display: none, visibility: hidden, speaker notes)
+# and text for screen readers only (visually hidden: clipped to nothing, or a 1 px box hiding its
+# overflow) are left out; text scrolled or clipped out of sight otherwise counts as cut off, on
+# the side where it went.
 # Returns the worst overflow in px on each side and the worst few items (px, side, the text).
 FIT = r"""
 (sec, frame) => {
@@ -157,8 +159,22 @@ FIT = r"""
     clips.set(el, c);
     return c;
   };
+  // text for screen readers only (a figure's text alternative): clipped to nothing, or a box
+  // of at most 1 px that hides its overflow ("visually hidden"); nothing of it shows
+  const unseen = new Map();
+  const srOnly = el => {
+    if (!el || el === document.body) return false;
+    if (unseen.has(el)) return unseen.get(el);
+    const s = getComputedStyle(el);
+    const v = /^rect\(0(px)?,? 0(px)?,? 0(px)?,? 0(px)?\)$/.test(s.clip) ||
+      /^inset\((50|100)%\)$/.test(s.clipPath) ||
+      (s.overflowX !== 'visible' && s.overflowY !== 'visible' && el.offsetWidth <= 1 && el.offsetHeight <= 1) ||
+      srOnly(el.parentElement);
+    unseen.set(el, v);
+    return v;
+  };
   const hidden = el => !el || el.closest('aside.notes') ||
-    !el.checkVisibility({visibilityProperty: true, contentVisibilityAuto: true});
+    !el.checkVisibility({visibilityProperty: true, contentVisibilityAuto: true}) || srOnly(el);
   // how far a rect reaches out of what can be seen, and on which side
   const out = (r, c) => {
     const sides = [['left', c.left - r.left], ['right', r.right - c.right],
@@ -279,6 +295,18 @@ MEASURE_SLIDE = (
 """
 )
 
+# The exported deck's reveal.js (nbconvert loads it through require.js, as an anonymous module
+# named by its URL) and a promise that MathJax 2 has done what is queued: [Reveal, settled].
+DECK = r"""
+(() => {
+  const url = Array.from(document.scripts).map(s => s.textContent.match(/"([^"]*reveal\.js\/dist\/reveal\.js)"/))
+    .filter(Boolean).map(m => m[1])[0];
+  const Reveal = window.Reveal || (url && window.require && window.require(url));
+  const hub = window.MathJax && window.MathJax.Hub;
+  return [Reveal, () => new Promise(done => (hub ? hub.Queue([done]) : done()))];
+})()
+"""
+
 # An exported deck (nbconvert's reveal.js, scaled to the window): every (sub)slide in turn with
 # its fragments shown, measured by FIT against the slide's own 1280x720 box (`.reveal .slides`),
 # once MathJax has re-rendered it (the deck re-renders a slide's formulas when it is shown; they
@@ -289,12 +317,9 @@ async () => {
   const fit = """
     + FIT
     + r""";
-  // nbconvert's deck loads reveal.js through require.js (an anonymous module, named by its URL)
-  const url = Array.from(document.scripts).map(s => s.textContent.match(/"([^"]*reveal\.js\/dist\/reveal\.js)"/))
-    .filter(Boolean).map(m => m[1])[0];
-  const Reveal = window.Reveal || (url && window.require && window.require(url));
-  const hub = window.MathJax && window.MathJax.Hub;
-  const settled = () => new Promise(done => (hub ? hub.Queue([done]) : done()));
+  const [Reveal, settled] = """
+    + DECK
+    + r""";
   const out = [];
   const hs = Array.from(document.querySelectorAll('.reveal .slides > section'));
   for (const [h, hsec] of hs.entries()) {
@@ -331,6 +356,67 @@ EXPORT_STATE = r"""
     present: (document.querySelector('.reveal .slides section.present section.present') ||
               document.querySelector('.reveal .slides section.present') || {}).id || location.hash,
     hash: location.hash,
+  };
+}
+"""
+
+# The exported deck: how many subslides each slide has ([1, 3, 2, ...]).
+DECK_SLIDES = r"""
+() => Array.from(document.querySelectorAll('.reveal .slides > section'))
+  .map(h => Math.max(1, h.querySelectorAll(':scope > section').length))
+"""
+
+# The exported deck on slide [h, v], its formulas re-rendered and its fragments shown, for axe
+# (on PRESENT): the other slides are taken out of the document meanwhile (hidden, they change
+# nothing axe measures on this one, but axe walks the whole document on every run: 16000
+# elements of MathJax in a deck) until DECK_RESTORE, or the next DECK_SHOW, puts them back.
+# Returns whether the slide asked for is the present one.
+DECK_RESTORE = r"""
+() => { (window.__rotlibAway || []).forEach(([s, mark]) => mark.replaceWith(s)); window.__rotlibAway = []; }
+"""
+DECK_SHOW = (
+    r"""
+async ([h, v]) => {
+  ("""
+    + DECK_RESTORE
+    + r""")();
+  const [Reveal, settled] = """
+    + DECK
+    + r""";
+  Reveal.slide(h, v);
+  await settled();
+  const sec = document.querySelector(PRESENT_SELECTOR);
+  if (!sec) return false;
+  // all fragments shown, at once (no fade: axe would read the colours half-way)
+  sec.querySelectorAll('.fragment').forEach(f => { f.style.transition = 'none'; f.classList.add('visible'); });
+  const stack = sec.closest('.reveal .slides > section');
+  window.__rotlibAway = Array.from(document.querySelectorAll('.reveal .slides > section'))
+    .filter(s => s !== stack).map(s => { const mark = document.createComment('slide'); s.replaceWith(mark); return [s, mark]; });
+  return sec === Reveal.getCurrentSlide();
+}
+"""
+)
+
+# The present slide of a deck or slideshow (the innermost present section, not the stack).
+PRESENT = ".reveal .slides section.present:not(.stack)"
+DECK_SHOW = DECK_SHOW.replace("PRESENT_SELECTOR", repr(PRESENT))
+
+# A page's structure for a screen reader: its language, its headings in order (level, text), and
+# the typeset formulas (MathJax 2's span.MathJax, MathJax 3's mjx-container) that carry no
+# MathML for assistive technology (MathJax 2's AssistiveMML, MathJax 3's assistive-mml).
+PAGE_A11Y = r"""
+() => {
+  const headings = Array.from(document.querySelectorAll('h1, h2, h3, h4, h5, h6'))
+    .filter(h => !h.closest('aside.notes, .MathJax, mjx-container'))
+    .map(h => [Number(h.tagName[1]), h.textContent.replace(/\s+/g, ' ').replace(/[#¶]$/, '').trim().slice(0, 60)]);
+  const math = Array.from(document.querySelectorAll('span.MathJax, mjx-container'));
+  const silent = math.filter(m => !m.querySelector('.MJX_Assistive_MathML math, mjx-assistive-mml math'));
+  return {
+    lang: document.documentElement.getAttribute('lang'),
+    headings,
+    math: math.length,
+    silent: silent.length,
+    silentTex: silent.slice(0, 3).map(m => m.id || m.textContent.slice(0, 40)),
   };
 }
 """

@@ -15,8 +15,16 @@ then for every notebook, with Run All going on while the slides and exports are 
   least 16 px, and that the speaker notes are there (on every slide that carries a derivation or
   a figure);
 * opens the deck and the page that ``course.py export`` wrote, from ``file://`` with every other
-  request aborted (and counted: there must be none), and checks that the mathematics is rendered,
-  that the deck advances and that no slide of the deck is cut off either.
+  request aborted (and counted: there must be none) and no file:// request failing (a file the
+  exports ask for and lack), and checks that the mathematics is rendered, that the deck advances
+  and that no slide of the deck is cut off either;
+* measures accessibility (issue 17) with axe-core 4 (tests/_axe.py: the WCAG 2.1 A and AA rules)
+  on the page, on every (sub)slide of the deck (the present slide, its fragments shown) and once
+  on the deck around its slides (controls, progress, slide number), and on the first subslide of
+  the slideshow's first RISE_AXE_SLIDES slides (the slide theme's colours in JupyterLab; but for
+  RISE_AXE_UPSTREAM, JupyterLab's own): no violation; and on the page: ``<html lang="en">``,
+  one H1 first and headings without a skipped level, every formula with its MathML for screen
+  readers (MathJax's AssistiveMML). The exports' index.html is checked the same way.
 
 A slide fits when what a reader sees lies within it: the boxes of the text itself (the client
 rects of a Range over every visible text node, not the boxes of the blocks around it, which are
@@ -37,6 +45,7 @@ after which the remaining checks fail at once.
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import shutil
@@ -46,6 +55,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import _axe
 import _browser_js as js
 import pytest
 from _browser import CHROMIUM, NOTEBOOKS, ROOT, Chromium, LabServer, stop_group
@@ -59,6 +69,12 @@ NOTEBOOK_FILES = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb"))
 SHOTS = ROOT / "build" / "screenshots"
 WIDTH, HEIGHT = 1280, 720
 MIN_TEXT_PX, MIN_CODE_PX = 20.0, 16.0
+RISE_AXE_SLIDES = 3  # axe on the first subslide of the slideshow's first few slides (the theme)
+# what axe finds in the slideshow that is JupyterLab's own, not the course's: {rule: why}
+RISE_AXE_UPSTREAM = {
+    "aria-input-field-name": "JupyterLab's code editor (CodeMirror 6: a contenteditable "
+    "role=textbox) has no accessible name; no style sheet can give it one",
+}
 FIT_TOL_PX = 1.0  # what reaches out of the slide by more than this is cut off
 # the whole module; its usual run time is printed by --durations (a loaded machine may need more:
 # ROTLIB_BROWSER_BUDGET_S=2400)
@@ -192,7 +208,10 @@ def shared_context(browser):
         ctx.close()
 
 
-def _context(browser, offline: bool = False):
+def _context(browser, offline: bool = False, missing: list[str] | None = None):
+    """A browser context; ``offline``: every request but file:// is aborted and recorded in the
+    list returned; ``missing``: where to record the file:// requests that fail (a file the
+    exports ask for and do not have), other than those cut short by leaving the page."""
     ctx = browser.new_context(viewport={"width": WIDTH, "height": HEIGHT})
     ctx.set_default_timeout(60_000)  # JupyterLab on a loaded machine
     blocked: list[str] = []
@@ -206,6 +225,13 @@ def _context(browser, offline: bool = False):
                 r.abort()
 
         ctx.route("**/*", route)
+    if missing is not None:
+
+        def failed(request):
+            if request.url.startswith("file://") and request.failure != "net::ERR_ABORTED":
+                missing.append(f"{request.url.split('/')[-1]} ({request.failure})")
+
+        ctx.on("requestfailed", failed)
     return ctx, blocked
 
 
@@ -307,6 +333,7 @@ def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
             f"slides {[len(h) for h in structure]} differ from the metadata's {per_slide}"
         )
     overflow: list[str] = []
+    rise_axe: dict[str, list[tuple[str, dict]]] = {}
     texts, codes, chars = [], [], [0]
     for h, subs in enumerate(structure):
         for v in range(len(subs)):
@@ -317,6 +344,9 @@ def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
                 overflow.append(describe_cut(h, v, m["fit"]))
             if over or v == 0 or ALL_SHOTS:
                 _shot(page, f"slides-{Path(name).stem}-{h:02d}-{v:02d}.jpg")
+            if v == 0 and h < RISE_AXE_SLIDES:
+                for violation in _axe.run(page, js.PRESENT, disabled=tuple(RISE_AXE_UPSTREAM)):
+                    rise_axe.setdefault(violation["id"], []).append((f"{h}/{v}", violation))
             if m["text"] is not None:
                 texts.append(m["text"])
             if m["code"] is not None:
@@ -332,6 +362,10 @@ def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
         has_notes = any(n > 0 for v in subs for n in v["notes"])
         if carries and not has_notes:
             problems.append(f"slide {h} has a derivation or a figure but no speaker notes")
+    for rule, hits in rise_axe.items():
+        first = _axe.describe([hits[0][1]])[0].split(": ", 1)[1]
+        where = ", ".join(w for w, _ in hits)
+        problems.append(f"axe {rule} on slides {where} of the slideshow; first: {first}")
     min_text = min(texts) if texts else None
     min_code = min(codes) if codes else None
     if min_text is not None and min_text < MIN_TEXT_PX:
@@ -417,6 +451,66 @@ def _math_settled(s) -> bool:
     return s["mathjax"] and not s["pending"] and not s["raw"]
 
 
+def structure_problems(where: str, a11y: dict) -> list[str]:
+    """A page for a screen reader (js.PAGE_A11Y): its language, one H1 and headings in order
+    without skipping a level, every formula with its MathML for assistive technology."""
+    problems = []
+    if a11y["lang"] != "en":
+        problems.append(f"{where}: <html lang> is {a11y['lang']!r}, not 'en'")
+    levels = [level for level, _ in a11y["headings"]]
+    if levels.count(1) != 1 or (levels and levels[0] != 1):
+        h1 = [t for level, t in a11y["headings"] if level == 1]
+        problems.append(f"{where}: {len(h1)} H1 headings {h1[:3]}, not one H1 first")
+    for (a, _), (b, text) in itertools.pairwise(a11y["headings"]):
+        if b > a + 1:
+            problems.append(f"{where}: the headings skip from h{a} to h{b} at {text!r}")
+    if a11y["silent"]:
+        problems.append(
+            f"{where}: {a11y['silent']} of {a11y['math']} formulas have no assistive MathML "
+            f"(a screen reader reads nothing): {a11y['silentTex']}"
+        )
+    return problems
+
+
+AXE_SLIDES_SHOWN = 4  # slides named per rule in a failure message
+
+
+def axe_deck(pg, stem: str) -> tuple[list[str], int]:
+    """axe (WCAG 2.1 A/AA) on every (sub)slide of an exported deck, the present slide with its
+    fragments shown, and once on the document around the slides (controls, progress): one line
+    per rule broken, with the slides where and the first elements; and the number of slides."""
+    found: dict[str, list[tuple[str, dict]]] = {}
+    counts = pg.evaluate(js.DECK_SLIDES)
+    for h, n in enumerate(counts):
+        for v in range(n):
+            if not pg.evaluate(js.DECK_SHOW, [h, v]):
+                found.setdefault("(navigation)", []).append((f"{h}/{v}", {}))
+                continue
+            for violation in _axe.run(pg, js.PRESENT):
+                found.setdefault(violation["id"], []).append((f"slide {h}/{v}", violation))
+    # (ids repeated across slides are the page's: axe sees the whole notebook there)
+    pg.evaluate(js.DECK_SHOW, [0, 0])
+    for violation in _axe.run(pg, {"exclude": [".reveal .slides"]}):
+        found.setdefault(violation["id"], []).append(("around the slides", violation))
+    pg.evaluate(js.DECK_RESTORE)
+    if pg.evaluate(js.DECK_SLIDES) != counts:
+        found.setdefault("(navigation)", []).append(("the slides were not all put back", {}))
+    lines = []
+    for rule, hits in found.items():
+        if rule == "(navigation)":
+            lines.append(f"{stem}.slides.html: axe's walk of the deck: {[w for w, _ in hits]}")
+            continue
+        where = ", ".join(w for w, _ in hits[:AXE_SLIDES_SHOWN])
+        more = f" and {len(hits) - AXE_SLIDES_SHOWN} more" if len(hits) > AXE_SLIDES_SHOWN else ""
+        elements = sum(v["count"] for _, v in hits)
+        first = _axe.describe([hits[0][1]])[0].split(": ", 1)[1]
+        lines.append(
+            f"{stem}.slides.html: axe {rule} ({hits[0][1]['impact']}) on {elements} element(s) "
+            f"of {len(hits)} slide(s) ({where}{more}); first: {first}"
+        )
+    return lines, sum(counts)
+
+
 def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
     """Problems of the exported page and deck of `name`, and the deck's slides that cut content
     off (describe_cut)."""
@@ -424,7 +518,8 @@ def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
     has_math = "$" in (NOTEBOOKS / name).read_text(encoding="utf-8")
     problems: list[str] = []
     cut: list[str] = []
-    ctx, blocked = _offline_context(browser)
+    missing: list[str] = []
+    ctx, blocked = _offline_context(browser, missing)
     try:
         pg = ctx.new_page()
         pg.goto((out / f"{stem}.html").as_uri())
@@ -432,6 +527,11 @@ def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
         if has_math and not state["rendered"]:
             problems.append(f"{stem}.html: no mathematics was typeset")
         _shot(pg, f"export-{stem}-page.jpg")
+        t_axe = time.monotonic()
+        problems += structure_problems(f"{stem}.html", pg.evaluate(js.PAGE_A11Y))
+        page_axe = _axe.run(pg)
+        problems += _axe.describe(page_axe, f"{stem}.html")
+        t_axe = time.monotonic() - t_axe
         pg.goto((out / f"{stem}.slides.html").as_uri())
         state = _wait(
             pg,
@@ -459,15 +559,26 @@ def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
             pg.evaluate(f"location.hash = '#/{h}/{v}'")
             pg.wait_for_timeout(500)
             _shot(pg, f"export-{stem}-deck-{h:02d}-{v:02d}.jpg")
+        t0 = time.monotonic()
+        deck_axe, slides = axe_deck(pg, stem)
+        problems += deck_axe
+        print(
+            f"\n  axe {_axe.version()}: {stem}.html {len(page_axe)} rule(s) broken ({t_axe:.1f} s);"
+            f" deck {len(deck_axe)} on {slides} slides and the controls "
+            f"({time.monotonic() - t0:.1f} s)",
+            end="",
+        )
     finally:
         ctx.close()
     if blocked:
         problems.append(f"the exports asked the network for {blocked[:5]}")
+    if missing:
+        problems.append(f"the exports asked for files they do not have: {sorted(set(missing))}")
     return problems, cut
 
 
-def _offline_context(browser):
-    return _context(browser, offline=True)
+def _offline_context(browser, missing: list[str] | None = None):
+    return _context(browser, offline=True, missing=missing)
 
 
 # --- the test: per notebook, the three interleaved (Run All runs while the slides are measured) --
@@ -536,6 +647,25 @@ def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, na
     assert not overflow, cut
 
 
+def test_export_index_in_a_browser(browser, export_job):
+    """The exports' index.html: axe finds nothing, and each link says what it opens."""
+    out = export_job.result()
+    missing: list[str] = []
+    ctx, blocked = _offline_context(browser, missing)
+    try:
+        pg = ctx.new_page()
+        pg.goto((out / "index.html").as_uri())
+        problems = structure_problems("index.html", pg.evaluate(js.PAGE_A11Y))
+        problems += _axe.describe(_axe.run(pg), "index.html")
+        links = pg.evaluate("() => [...document.querySelectorAll('a')].map(a => a.textContent)")
+    finally:
+        ctx.close()
+    assert not problems, "\n".join(problems)
+    stems = [Path(n).stem for n in NOTEBOOK_FILES]
+    assert links == [t for s in stems for t in (f"slide deck: {s}", f"page: {s}")]
+    assert blocked == [] and missing == []
+
+
 # The fit measure on slides made for it: what it must see as cut off, and what it must leave out.
 FIT_CASES = {
     "fits": ("<p>A short line.</p><aside class='notes'>notes</aside>", None),
@@ -556,6 +686,11 @@ FIT_CASES = {
         f"<p style='display: none'>{'hidden ' * 300}</p>"
         f"<p style='visibility: hidden; white-space: nowrap'>{'hidden ' * 300}</p>"
         f"<aside class='notes' style='white-space: nowrap'>{'notes ' * 300}</aside>",
+        None,
+    ),
+    "for screen readers only": (
+        "<p style='position: absolute; width: 1px; height: 1px; margin: -1px; padding: 0; "
+        f"overflow: hidden; clip: rect(0, 0, 0, 0); white-space: nowrap'>{'alt ' * 300}</p>",
         None,
     ),
     "spaces only run over": ("<pre style='white-space: pre-wrap'>" + " " * 3000 + "x</pre>", None),

@@ -10,11 +10,17 @@ summaries and minutes from the notebooks' metadata, previous/next in the course'
 launch links Binder and the hub's nbgitpuller link would be built from, the slide decks. Nothing
 of a worked solution, a speaker note or an instructor cell is in it. (That a second build is
 byte-identical is checked for every edition in test_editions.py.)
+
+For every reader (issue 17): in Chromium, axe-core's WCAG 2.1 A and AA rules find nothing on any
+page (the index, every lesson, the search with its results), every formula carries its MathML for
+screen readers, headings go in order without skipping a level, the figures have the alt text
+their notebook gives them, and the index's deck links say which lesson they open.
 """
 
 from __future__ import annotations
 
 import html
+import itertools
 import json
 import re
 import shutil
@@ -25,6 +31,7 @@ from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import parse_qs, unquote, urlsplit
 
+import _axe
 import pytest
 from _editions import SITE_HUB, SITE_REPO, ed
 
@@ -210,6 +217,8 @@ def test_page_has_the_notebooks_title_headings_and_cells(site, editions, name):
     levels = md_headings(student)
     assert p.headings == levels, "the page's headings differ from the notebook's"
     assert levels.count(1) == 1 and levels[0] == 1
+    skips = [(a, b) for a, b in itertools.pairwise(levels) if b > a + 1]
+    assert not skips, f"the headings skip a level (from, to): {skips}"
     h1 = re.search(
         r"<h1>(.*?)<a class=\"headerlink\"", (site / f"{Path(name).stem}.html").read_text()
     )
@@ -283,6 +292,68 @@ def test_index_lists_each_notebooks_title_summary_and_minutes(site):
         assert f'href="slides/{path.stem}.slides.html"' in text
     total = sum(nb_json(p)["metadata"]["course"]["minutes"] for p in SOURCES)
     assert f"{total} minutes" in text
+    # each deck link says which lesson it opens (the visible "slides" alone does not)
+    deck = r'<a class="lesson-deck" href="slides/(\w+)\.slides\.html" aria-label="([^"]+)"'
+    labels = re.findall(deck, text)
+    assert [stem for stem, _ in labels] == [p.stem for p in SOURCES]
+    for path, (_, label) in zip(SOURCES, labels, strict=True):
+        title = source(nb_json(path)["cells"][0]).splitlines()[0].removeprefix("# ")
+        assert html.unescape(label) == bs.deck_label(title)
+        assert "$" not in label and "\\" not in label
+    assert bs.deck_label("05 · Quaternion algebra") == "slides of 05 Quaternion algebra"
+
+
+def _figure_alts(nb: dict) -> list[str | None]:
+    """The alt text of each figure a notebook's outputs show as a picture (None: the output gives
+    none); an output that also has HTML shows that instead (the site's kernel-free animations)."""
+    return [
+        (o.get("metadata", {}).get("image/png") or {}).get("alt")
+        for c in nb["cells"]
+        for o in c.get("outputs", [])
+        if "image/png" in o.get("data", {}) and "text/html" not in o["data"]
+    ]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_figures_have_the_notebooks_alt_text(site, editions, name):
+    student = nb_json(editions["student"] / "notebooks" / name)
+    text = (site / name.replace(".ipynb", ".html")).read_text(encoding="utf-8")
+    shown = [
+        html.unescape(m.group(1))
+        for img in re.findall(r'<img\b[^>]*\bsrc="_images/[^"]+"[^>]*>', text)
+        for m in [re.search(r'\balt="([^"]*)"', img)]
+        if m
+    ]
+    wanted = _figure_alts(student)
+    assert len(shown) == len(wanted), "a figure of the notebook is missing, or one too many"
+    for i, (alt, want) in enumerate(zip(shown, wanted, strict=True)):
+        if want is not None:
+            assert alt == want, f"figure {i}: alt {alt!r}, the notebook says {want!r}"
+
+
+def test_figure_alt_text_goes_where_myst_nb_reads_it():
+    def cell(*alts):
+        outs = [
+            {
+                "output_type": "display_data",
+                "data": {"image/png": "iVBO"},
+                "metadata": {"image/png": {"alt": a}} if a else {},
+            }
+            for a in alts
+        ]
+        return {"cell_type": "code", "metadata": {}, "outputs": outs, "source": ""}
+
+    nb = {"cells": [cell("A rotated frame"), cell(None), cell("same", "same")]}
+    content = [json.dumps(nb)]
+    bs.read_notebook(None, "07_x", content, lessons={"07_x": {}})
+    cells = json.loads(content[0])["cells"]
+    assert cells[0]["metadata"]["mystnb"] == {"image": {"alt": "A rotated frame"}}
+    assert "mystnb" not in cells[1]["metadata"]
+    assert cells[2]["metadata"]["mystnb"]["image"]["alt"] == "same"
+    with pytest.raises(ed.BuildError, match="different alt texts"):
+        bs.read_notebook(
+            None, "07_x", [json.dumps({"cells": [cell("a", "b")]})], lessons={"07_x": {}}
+        )
 
 
 # --- nothing for the instructor -----------------------------------------------------------------
@@ -548,10 +619,15 @@ STATE = r"""() => {
                 ...document.querySelectorAll('.bd-sidebar-primary .math')];
   const imgs = [...art.querySelectorAll('img')];
   const a = sel => [...document.querySelectorAll(sel)].map(e => e.getAttribute('href'));
+  const typeset = [...document.querySelectorAll('mjx-container')];
   return {
     raw: ['$', '\\begin', '\\frac', '\\(', '\\['].filter(r => t.includes(r)),
     math: math.length,
     untypeset: math.filter(e => !e.querySelector('mjx-container')).length,
+    // formulas a screen reader cannot read: no MathML beside the drawing (assistive-mml)
+    silent: typeset.filter(m => !m.querySelector('mjx-assistive-mml math')).length,
+    typeset: typeset.length,
+    lang: document.documentElement.getAttribute('lang'),
     errors: document.querySelectorAll('mjx-merror, [data-mjx-error]').length,
     images: imgs.length,
     broken: imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src')),
@@ -618,6 +694,11 @@ def open_page(pg, path: Path, query: str = "") -> dict:
     return pg.evaluate(STATE) if path.name != "search.html" else {}
 
 
+def axe_problems(pg, where: str) -> list[str]:
+    """axe-core's WCAG 2.1 A/AA violations on the whole page, one line per rule."""
+    return _axe.describe(_axe.run(pg), where)
+
+
 def _shot(pg, name: str, full: bool = False) -> None:
     SHOTS.mkdir(parents=True, exist_ok=True)
     pg.screenshot(path=str(SHOTS / name), full_page=full)
@@ -635,6 +716,12 @@ def test_page_in_a_browser_from_disk(site, offline, name):
     assert s["raw"] == [], f"untypeset maths left in the text: {s['raw']}"
     assert s["untypeset"] == 0 and s["errors"] == 0, s
     assert s["broken"] == [], f"figures that did not load: {s['broken'][:3]}"
+    assert s["lang"] == "en"
+    assert s["silent"] == 0, f"{s['silent']} of {s['typeset']} formulas have no assistive MathML"
+    t_axe = time.monotonic()
+    violations = axe_problems(pg, name)
+    t_axe = time.monotonic() - t_axe
+    assert not violations, "\n".join(violations)
     if stem in STEMS:
         nb = nb_json(site / "_sources" / f"{stem}.ipynb")
         has_math = any("$" in source(c) for c in nb["cells"] if c["cell_type"] == "markdown")
@@ -669,7 +756,8 @@ def test_page_in_a_browser_from_disk(site, offline, name):
         pg.evaluate("window.scrollTo(0, 0)")
         _shot(pg, f"site-{stem}.png")
     print(
-        f"\n  {name}: {s['math']} formulas, {s['images']} images in {time.monotonic() - t0:.0f} s",
+        f"\n  {name}: {s['math']} formulas, {s['images']} images in {time.monotonic() - t0:.0f} s"
+        f" (axe {t_axe:.1f} s: no violation)",
         end="",
     )
 
@@ -691,6 +779,8 @@ def test_search_finds_slerp_from_disk(site, offline):
     for stem in pages:  # every page found says slerp
         assert "slerp" in (site / f"{stem}.html").read_text(encoding="utf-8").lower()
     assert blocked == [] and errors == []
+    violations = axe_problems(pg, "search.html?q=slerp")
+    assert not violations, "\n".join(violations)
     _shot(pg, "site-search.png")
 
 

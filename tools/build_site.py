@@ -15,8 +15,17 @@ full-text search; the download button offers the student notebook itself (``_sou
 
 How a notebook reads differs from JupyterLab in one place: the Note and Erratum boxes are
 Jupyter's ``<div class="alert ...">`` blocks with markdown and ``$maths$`` inside, which MyST
-passes through as raw HTML, untypeset; ``read_alerts`` turns each into a MyST admonition of the
-same colour while Sphinx reads the notebook (the file itself is not changed).
+passes through as raw HTML, untypeset; ``read_notebook`` turns each into a MyST admonition of the
+same colour while Sphinx reads the notebook (the file itself is not changed). And where
+nbconvert takes a figure's alt text from its output's metadata (``image/png: {alt: ...}``), MyST-NB
+1.4 reads it only from the cell's (``mystnb: {image: {alt: ...}}``): ``read_notebook`` copies the
+one to the other, so the site's figures say what the notebook's say.
+
+For every reader (issue 17; ``tests/test_site.py`` runs axe-core's WCAG 2.1 A/AA rules on every
+page): ``<html lang="en">``, the theme's Pygments styles (pydata-sphinx-theme's high-contrast
+"a11y" ones) and ``course.css`` at a contrast of at least 4.5:1, link text that says where it
+leads (the index's deck links name their lesson), and every formula with its MathML for screen
+readers (MathJax 3's ``a11y/assistive-mml``, from the local copy).
 
 Opened from disk (``file://``) or from any static host it makes no network request:
 
@@ -86,7 +95,7 @@ import export_notebooks  # noqa: E402
 import hub_link  # noqa: E402
 from editions import BuildError  # noqa: E402
 
-SITE_FILES = TOOLS / "site"  # the site's style sheet and script (_static/)
+SITE_FILES = TOOLS / "site"  # the style sheet and script (_static/), a template (_templates/)
 MATHJAX = {"mathjax": "3"}  # npm package and version, cached in build/npm-cache/
 # what the site needs of the MathJax tarball (package/es5/...): the TeX-to-HTML component, the
 # TeX extensions it loads on demand, its fonts, and the menu's accessibility tools
@@ -203,20 +212,48 @@ def admonitions(markdown: str) -> str:
     return ALERT.sub(repl, markdown)
 
 
-def read_alerts(app, docname, content, *, lessons) -> None:
-    """``source-read``: a notebook's markdown cells with their alert boxes as admonitions (the
-    notebook's file, which the download button offers, stays as it is)."""
+IMAGES = ("image/png", "image/jpeg", "image/svg+xml", "image/gif")
+
+
+def image_alt(cell: dict, where: str) -> str | None:
+    """The alt text of a code cell's figures, from their outputs' metadata (where nbconvert reads
+    it), for MyST-NB, which takes one alt text per cell; None when they have none. A cell whose
+    figures say different things cannot be given one: that is a BuildError."""
+    alts = {
+        str(alt)
+        for out in cell.get("outputs", [])
+        for mime in IMAGES
+        if mime in out.get("data", {})
+        and (alt := (out.get("metadata", {}).get(mime) or {}).get("alt"))
+    }
+    if len(alts) > 1:
+        raise BuildError(
+            f"{where}: its figures have different alt texts {sorted(alts)}; the site (MyST-NB) "
+            "gives a cell one alt text: one figure per cell"
+        )
+    return alts.pop() if alts else None
+
+
+def read_notebook(app, docname, content, *, lessons) -> None:
+    """``source-read``: a notebook as the site reads it (the notebook's file, which the download
+    button offers, stays as it is): its markdown cells' alert boxes as admonitions, and each code
+    cell's figures' alt text where MyST-NB looks for it (the cell's ``mystnb.image.alt``)."""
     if docname not in lessons:
         return
     try:
         nb = json.loads(content[0])
     except ValueError as exc:
         raise BuildError(f"{docname}.ipynb is not a notebook (JSON): {exc}") from None
-    for cell in nb.get("cells", []):
+    for i, cell in enumerate(nb.get("cells", [])):
         if cell.get("cell_type") == "markdown":
             source = editions._source(cell)
             if "alert alert-" in source:
                 cell["source"] = admonitions(source)
+        elif cell.get("cell_type") == "code":
+            alt = image_alt(cell, f"{docname}.ipynb, cell {i}")
+            if alt is not None:
+                meta = cell.setdefault("metadata", {}).setdefault("mystnb", {})
+                meta.setdefault("image", {})["alt"] = alt
     content[0] = json.dumps(nb, ensure_ascii=False)
 
 
@@ -313,6 +350,14 @@ def _plain(text: str) -> str:
     return re.sub(r"([\\`*_{}\[\]<>()#+!|$~])", r"\\\1", text)
 
 
+def deck_label(title: str) -> str:
+    """What a screen reader says for the index's "slides" link of a lesson: "slides of" and the
+    lesson's title in words (its maths' TeX without backslashes, braces and dollars)."""
+    words = re.sub(r"\\(?:[,;:!]|quad)", " ", title)
+    words = re.sub(r"[$\\{}^_]", "", words).replace("·", "").replace("frac12", "½")
+    return "slides of " + " ".join(words.split())
+
+
 def index_page(rows: list[dict], launch: list[str]) -> str:
     """The site's home page (MyST): what the site is, each notebook's title (its own markdown),
     summary and minutes, and the hidden toctree that makes the sidebar and previous/next.
@@ -320,7 +365,8 @@ def index_page(rows: list[dict], launch: list[str]) -> str:
     total = sum(int(r["minutes"]) for r in rows)
     table = "\n".join(
         f"| [{r['title']}]({r['name']}) | {_plain(r['summary'])} | {r['minutes']} "
-        f'| <a class="lesson-deck" href="{SLIDES}/{r["stem"]}.slides.html">slides</a> |'
+        f'| <a class="lesson-deck" href="{SLIDES}/{r["stem"]}.slides.html" '
+        f'aria-label="{html.escape(deck_label(r["title"]))}">slides</a> |'
         for r in rows
     )
     toctree = "\n".join(r["stem"] for r in rows)
@@ -370,10 +416,12 @@ def sphinx_config(static: Path) -> dict:
         "extensions": ["myst_nb", "sphinx.ext.mathjax"],
         "exclude_patterns": ["jupyter_execute", "**.ipynb_checkpoints"],
         "html_static_path": [str(SITE_FILES / "_static"), str(static)],
+        # the theme's templates the site overrides (the search button's accessible name)
+        "templates_path": [str(SITE_FILES / "_templates")],
         "html_css_files": ["course.css"],
         "html_js_files": ["course.js"],
         # MyST: $...$ and $$...$$ in markdown cells, \begin{align} blocks, ::: admonitions (the
-        # alert boxes, read_alerts), #anchors to headings
+        # alert boxes, read_notebook), #anchors to headings
         "myst_enable_extensions": ["dollarmath", "amsmath", "colon_fence"],
         "myst_dmath_double_inline": True,  # $$...$$ inside a paragraph or list item, as Jupyter
         "myst_heading_anchors": 3,
@@ -387,7 +435,9 @@ def sphinx_config(static: Path) -> dict:
         # delimiters Sphinx writes are maths, so a stray "$$" in an output stays visible
         "mathjax_path": "mathjax/tex-chtml.js",
         "mathjax3_config": {
-            "tex": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]]}
+            "tex": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]]},
+            # every formula with its MathML for screen readers (from _static/mathjax/a11y/)
+            "loader": {"load": ["a11y/assistive-mml"]},
         },
         "html_theme": "sphinx_book_theme",
         "html_theme_options": {
@@ -402,6 +452,10 @@ def sphinx_config(static: Path) -> dict:
             "navigation_with_keys": False,
             "search_bar_text": "Search the course…",
             "footer_content_items": ["copyright.html"],
+            # code at a contrast of at least 4.5:1 (accessible-pygments; the theme's default,
+            # said here so that it stays so)
+            "pygments_light_style": "a11y-high-contrast-light",
+            "pygments_dark_style": "a11y-high-contrast-dark",
         },
         "html_last_updated_fmt": None,
         "html_show_sphinx": False,
@@ -485,7 +539,7 @@ def run_sphinx(src: Path, work: Path, static: Path, lessons: dict, progress) -> 
                 freshenv=True,
             )
             app.registry.html_assets_policy = "always"  # MathJax on every page (sidebar titles)
-            app.connect("source-read", partial(read_alerts, lessons=lessons))
+            app.connect("source-read", partial(read_notebook, lessons=lessons))
             page_links = partial(lesson_context, lessons=lessons, progress=progress)
             app.connect("html-page-context", page_links, priority=400)
             app.connect("html-page-context", lesson_buttons, priority=502)

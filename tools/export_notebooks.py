@@ -13,7 +13,13 @@ classroom without internet (open the files straight from disk):
 * reveal.js 4.0.2 (the version nbconvert's template is written for), require.js 2.3 and
   jQuery 3, from the npm registry (``npm pack``, kept in ``build/npm-cache/``, so that only the
   first export needs the registry);
-* the course's slide theme ``notebooks/rise.css`` (the one the JupyterLab slideshow uses).
+* the course's slide theme ``notebooks/rise.css`` (the one the JupyterLab slideshow uses), last
+  in the cascade of decks and pages alike: it also sets the code highlighting's and the prompts'
+  colours to a contrast of at least 4.5:1 (WCAG 2.1 AA; tests/test_browser.py runs axe-core on
+  every page and every slide).
+
+Every formula carries its MathML for screen readers (MathJax 2's AssistiveMML), and no file
+that is not copied is ever requested (see MATHJAX_FONTS).
 
 The exporters are pointed at the copies through nbconvert's own options
 (``SlidesExporter.reveal_url_prefix``, ``HTMLExporter.mathjax_url``, ``require_js_url``,
@@ -41,10 +47,25 @@ NPM_PACKAGES = {"reveal.js": "4.0.2", "requirejs": "2.3", "jquery": "3"}
 MATHJAX_CONFIG = "TeX-AMS-MML_HTMLorMML-full,Safe"
 DECK_SIZE = ("1280", "720")  # reveal.js scales this to the screen
 
-# MathJax 2 as packaged by jupyter_server_mathjax has the STIX-Web fonts (not the TeX ones)
+# MathJax 2 as packaged by jupyter_server_mathjax has the STIX-Web fonts (not the TeX ones): the
+# HTML-CSS output is told to use them. Every formula gets its MathML beside it for screen readers
+# (the AssistiveMML extension of the combined config, from the local copy; on by default, said
+# here so that it stays on). The combined config also brings the NativeMML output, unused here,
+# whose style sheet declares the TeX fonts as web fonts (fonts/HTML-CSS/TeX/otf/...) for MathML
+# with a mathvariant: the hidden assistive MathML of \mathbb or \mathcal made the browser fetch
+# MathJax_AMS-Regular.otf, which is not there (and MathJax waited for it). Those @font-face rules
+# are dropped before the style sheet is written, so no missing file is asked for.
 MATHJAX_FONTS = """{% block html_head_js_mathjax %}
 <script type="text/x-mathjax-config">
-MathJax.Hub.Config({"HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web"}});
+MathJax.Hub.Config({
+  "HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web"},
+  AssistiveMML: {disabled: false},
+  menuSettings: {assistiveMML: true}
+});
+MathJax.Hub.Register.StartupHook("NativeMML Jax Config", function () {
+  var styles = MathJax.OutputJax.NativeMML.config.styles;
+  for (var rule in styles) if (/^@font-face/.test(rule)) delete styles[rule];
+});
 </script>
 {{ super() }}
 {% endblock html_head_js_mathjax %}
@@ -82,6 +103,9 @@ TEMPLATES = {
     + MATHJAX_FONTS
     + ALT_TEXT
     + """
+{% block body_footer %}{{ super() }}
+<link rel="stylesheet" href="assets/rise.css">
+{% endblock body_footer %}
 """,
 }
 
@@ -164,8 +188,14 @@ def copy_assets(out: Path) -> Path:
         shutil.rmtree(assets)
     assets.mkdir(parents=True)
     mathjax = Path(jupyter_server_mathjax.__file__).parent / "static"
-    if not (mathjax / "MathJax.js").is_file():
-        raise ExportError(f"jupyter_server_mathjax has no MathJax.js in {mathjax}")
+    for part in (
+        "MathJax.js",
+        f"config/{MATHJAX_CONFIG.split(',')[0]}.js",
+        "extensions/AssistiveMML.js",
+        "fonts/HTML-CSS/STIX-Web/woff",
+    ):
+        if not (mathjax / part).exists():
+            raise ExportError(f"jupyter_server_mathjax has no {part} in {mathjax}")
     shutil.copytree(mathjax, assets / "mathjax")
     tgz = npm_tarballs()
     _extract(
@@ -259,8 +289,8 @@ def export(
 def write_index(paths: list[Path], out: Path) -> Path:
     index = out / "index.html"
     rows = "\n".join(
-        f'<li>{html.escape(p.stem)}: <a href="{p.stem}.slides.html">slides</a> · '
-        f'<a href="{p.stem}.html">page</a></li>'
+        f'<li><a href="{p.stem}.slides.html">slide deck: {html.escape(p.stem)}</a> · '
+        f'<a href="{p.stem}.html">page: {html.escape(p.stem)}</a></li>'
         for p in paths
     )
     index.write_text(
