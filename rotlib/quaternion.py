@@ -273,7 +273,8 @@ class Quaternion:
 
         with :math:`e_n` the n-th axis of the sequence and :math:`\alpha_n` its angle.
 
-        Notebook 06_rotation_by_quaternions derives it.
+        Notebook 06_rotation_by_quaternions checks it (from the composition rule R(q'q) =
+        R(q') R(q), derived there).
 
         Examples
         --------
@@ -380,7 +381,7 @@ class Quaternion:
 
         Not commutative: ``q * p`` and ``p * q`` differ by :math:`2\,u\times v`. Batches
         broadcast. Notebook 05_quaternion_algebra derives it from
-        :math:`i^2 = j^2 = k^2 = ijk = -1`.
+        :math:`i^2 = j^2 = k^2 = -1` and :math:`k = ij` (so :math:`ijk = -1`).
         """
         p = _components_or_scalar(other)
         if p is not None:

@@ -77,9 +77,10 @@ def _label(unit: int, sign: int) -> str:
 def plot_unit_products(figsize=(10.0, 4.3)):
     """The multiplication table of 1, i, j, k and the cycle that remembers it.
 
-    Left: the cell in row a, column b is the product a b (row on the left), orange for +,
-    blue for −. Right: i, j, k on a circle; following an arrow multiplies to the next unit
-    (ij = k, jk = i, ki = j), going against the arrows gives the minus sign (ji = −k, ...).
+    Left: the cell in row a, column b is the product a b (row on the left), its sign written in
+    it (and the cell shaded orange for +, blue for −). Right: i, j, k on a circle; following an
+    arrow multiplies to the next unit (ij = k, jk = i, ki = j), going against the arrows gives
+    the minus sign (ji = −k, ...).
 
     Returns
     -------
@@ -128,7 +129,7 @@ def plot_unit_products(figsize=(10.0, 4.3)):
         side.set_visible(False)
     ax.set_xlabel("right factor b", fontsize=11)
     ax.set_ylabel("left factor a", fontsize=11)
-    ax.set_title("a b  (orange: +, blue: −)", fontsize=12, pad=28)
+    ax.set_title("a b  (each cell shows its sign)", fontsize=12, pad=28)
 
     angles = np.pi / 2 - 2 * np.pi / 3 * np.arange(3)  # i at the top, then clockwise j, k
     pts = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
