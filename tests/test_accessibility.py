@@ -15,10 +15,10 @@ tests/test_browser.py and tests/test_site.py.
 from __future__ import annotations
 
 import html
-import importlib.util
 import itertools
 import json
 import re
+import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -28,6 +28,9 @@ import rotlib.plot as rp
 from rotlib.plot.core import alt_text_problem
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+import export_notebooks  # noqa: E402
+
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 WIDGET = "application/vnd.jupyter.widget-view+json"
 # link text that does not say where the link leads (WCAG 2.4.4)
@@ -206,15 +209,6 @@ def test_show_refuses_what_is_not_a_figure(shown):
         rp.show(ALT, fig="figure.png")
 
 
-def _export_tool():
-    spec = importlib.util.spec_from_file_location(
-        "export_notebooks", ROOT / "tools" / "export_notebooks.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_the_exported_deck_and_page_carry_the_alt_text():
     nbformat = pytest.importorskip("nbformat")
     png = next(out for p in NOTEBOOKS for _, out in figures(p))["data"]["image/png"]
@@ -226,7 +220,7 @@ def test_the_exported_deck_and_page_carry_the_alt_text():
         )
     ]
     nb.cells = [cell]
-    for exporter in _export_tool().exporters():
+    for exporter in export_notebooks.exporters():
         body, _ = exporter.from_notebook_node(nb)
         imgs = re.findall(r"<img\b[^>]*>", body)
         assert len(imgs) == 1 and f'alt="{ALT}"' in imgs[0], (type(exporter).__name__, imgs)

@@ -18,7 +18,6 @@ Without /usr/bin/chromium the module is skipped and says why.
 from __future__ import annotations
 
 import base64
-import importlib.util
 import io
 import re
 import sys
@@ -38,16 +37,9 @@ pytestmark = pytest.mark.skipif(
 )
 
 
-def _tool(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault(name, module)
-    spec.loader.exec_module(module)
-    return module
-
-
-handouts_tool = _tool("handouts")
-editions = _tool("editions")
+sys.path.insert(0, str(ROOT / "tools"))
+import editions  # noqa: E402
+import handouts as handouts_tool  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -29,11 +29,16 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT / "tools") not in sys.path:  # loaded by file name from course.py or a test
+    sys.path.insert(0, str(ROOT / "tools"))
+import editions  # noqa: E402
+import export_notebooks  # noqa: E402
+
 NOTEBOOKS = ROOT / "notebooks"
 OUT = ROOT / "build" / "export"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--hide-scrollbars"]
-DECK_PX = (1280, 720)  # tools/export_notebooks.DECK_SIZE: one slide per page of this size
+DECK_PX = tuple(map(int, export_notebooks.DECK_SIZE))  # one slide per page of this size
 TYPESET_S = 180.0  # MathJax 2 on a long page on a loaded machine
 # reveal.js's print layout (reveal 4 reads its options from the query string too): every
 # fragment shown on its slide's page, one page per slide (reveal would give a slide whose box,
@@ -89,17 +94,8 @@ class HandoutError(Exception):
     """A handout could not be printed; the message says why and what to do."""
 
 
-def _tools():
-    sys.path.insert(0, str(ROOT / "tools"))
-    import editions
-    import export_notebooks
-
-    return editions, export_notebooks
-
-
 def student_copies(paths: list[Path], folder: Path) -> list[Path]:
     """The student edition of each notebook (tools/editions.student_notebook), in `folder`."""
-    editions, _ = _tools()
     folder.mkdir(parents=True, exist_ok=True)
     out = []
     for path in paths:
@@ -168,7 +164,6 @@ def handouts(paths: list[Path], out: Path, *, progress=print) -> list[Path]:
     """Print the handouts of `paths` into `out` (see the module docstring); the PDFs written."""
     from playwright.sync_api import sync_playwright
 
-    _, export_notebooks = _tools()
     missing = [p for p in paths if not p.is_file()]
     if missing:
         raise HandoutError(f"no such notebook: {missing[0]}")
