@@ -3,7 +3,9 @@ the notebooks and a headless Debian Chromium, both started here and stopped by t
 
 Chromium is started by this module (not by Playwright's launcher) with a DevTools port, and
 Playwright attaches to it over CDP: so the test knows the process id of every process it started
-and kills exactly those process groups at the end, whatever happens.
+and kills exactly those process groups at the end, whatever happens. The process helpers
+(``free_port``, ``stop_group``, ...) live in tests/_procs.py, shared with the hub test; they are
+re-exported here for the browser tests that import them from this module.
 """
 
 from __future__ import annotations
@@ -13,14 +15,14 @@ import os
 import re
 import secrets
 import shutil
-import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
 import urllib.request
 from pathlib import Path
+
+from _procs import free_port, start_group, stop_group, wait_until
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
@@ -53,37 +55,6 @@ LAB_SETTINGS = {
     },
     "@jupyterlab/extensionmanager-extension/plugin.jupyterlab-settings": {"enabled": False},
 }
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def stop_group(proc: subprocess.Popen | None, wait_s: float = 20.0) -> None:
-    """Stop a process this module started, and its process group (it was made the leader of a
-    new session): SIGTERM, then SIGKILL if it has not exited after wait_s seconds."""
-    if proc is None:
-        return
-    for sig, wait in ((signal.SIGTERM, wait_s), (signal.SIGKILL, 5.0)):
-        if proc.poll() is not None:
-            break
-        try:
-            os.killpg(proc.pid, sig)
-        except ProcessLookupError:
-            break
-        try:
-            proc.wait(timeout=wait)
-        except subprocess.TimeoutExpired:
-            continue
-    # children left in the group after the leader exited (kernels, renderers)
-    try:
-        os.killpg(proc.pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
-    if proc.poll() is None:
-        proc.wait(timeout=5)
 
 
 class LabServer:
@@ -151,26 +122,12 @@ class LabServer:
             "--LabApp.expose_app_in_browser=True",
             *as_root,
         ]
-        with open(self.log, "wb") as log:
-            self.proc = subprocess.Popen(
-                cmd,
-                cwd=self.root,
-                env=env,
-                stdout=log,
-                stderr=subprocess.STDOUT,
-                stdin=subprocess.DEVNULL,
-                start_new_session=True,
-            )
-        deadline = time.monotonic() + SERVER_START_S
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"jupyter lab exited: {self.log.read_text()[-3000:]}")
-            try:
-                self.api("GET", "/api/status")
-                return self
-            except OSError:
-                time.sleep(0.5)
-        raise RuntimeError(f"jupyter lab did not answer in {SERVER_START_S:.0f} s")
+        self.proc = start_group(cmd, self.log, cwd=self.root, env=env)
+        wait_until(self.answers, self.proc, SERVER_START_S, "jupyter lab", self.log, every=0.5)
+        return self
+
+    def answers(self) -> bool:
+        return self.api("GET", "/api/status") is not None
 
     def api(self, method: str, path: str, timeout: float = 10.0):
         req = urllib.request.Request(

@@ -1,11 +1,13 @@
 """The checkers of notebook 08 (the quaternion derivative): right answers pass, wrong ones are
-explained. The expected values are computed here by hand (the component product), not by the
+explained. The expected values are computed here with the reference product of
+tests/_reference.py (the lecture's formula, hamilton(p, q) = pq, in plain numpy), not by the
 checkers' own code."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from _reference import hamilton
 
 import rotlib as rl
 from rotlib import exercises as ex
@@ -14,20 +16,6 @@ from rotlib.exercises import NO_ANSWER
 R2 = 1 / np.sqrt(2)
 Q0 = [R2, R2, 0.0, 0.0]  # a quarter turn about x
 OMEGA = [0.0, 0.0, 2.0]
-
-
-def hamilton(p, q):
-    """The product from i^2 = j^2 = k^2 = ijk = -1, written out component by component."""
-    a1, b1, c1, d1 = p
-    a2, b2, c2, d2 = q
-    return np.array(
-        [
-            a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2,
-            a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2,
-            a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2,
-            a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2,
-        ]
-    )
 
 
 W = np.array([0.0, *OMEGA])

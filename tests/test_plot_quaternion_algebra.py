@@ -9,6 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from _reference import hamilton  # (st − u·v, sv + tu + u×v) = qp for hamilton(q, p)
 from matplotlib.patches import Rectangle
 
 import rotlib.plot as rp
@@ -21,20 +22,6 @@ HAMILTON = [
     ["k", "j", "−i", "−1"],
 ]
 FLAT = [cell for row in HAMILTON for cell in row]
-
-
-def hamilton_product(q, p):
-    """(st − u·v, sv + tu + u×v), written out by hand."""
-    s, x, y, z = q
-    t, a, b, c = p
-    return np.array(
-        [
-            s * t - x * a - y * b - z * c,
-            s * a + t * x + y * c - z * b,
-            s * b + t * y + z * a - x * c,
-            s * c + t * z + x * b - y * a,
-        ]
-    )
 
 
 @pytest.fixture(autouse=True)
@@ -75,8 +62,8 @@ def test_product_matrix_pattern_multiplies_like_hamilton():
     L, R = rp.product_matrix_pattern("left"), rp.product_matrix_pattern("right")
     for _ in range(20):
         q, p = rng.standard_normal(4), rng.standard_normal(4)
-        assert np.allclose(np.tensordot(q, L, axes=1) @ p, hamilton_product(q, p))
-        assert np.allclose(np.tensordot(q, R, axes=1) @ p, hamilton_product(p, q))
+        assert np.allclose(np.tensordot(q, L, axes=1) @ p, hamilton(q, p))
+        assert np.allclose(np.tensordot(q, R, axes=1) @ p, hamilton(p, q))
 
 
 def test_product_matrix_pattern_rejects_a_bad_side():
