@@ -35,6 +35,9 @@ These hold everywhere in rotlib, rotlib.sym and the notebooks:
 * **Bad input** raises ``TypeError`` (wrong kind of object) or ``ValueError`` (wrong shape,
   NaN/inf, zero axis, zero quaternion, no rotation matrix, unknown option), saying what is
   expected. Inputs are never modified.
+* **Types.** The signatures say the same: inputs are ``numpy.typing.ArrayLike`` (a number, a
+  list, a tuple, an array), results ``NDArray[np.float64]`` (or a plain ``float`` where the
+  docstring says so); the package ships ``py.typed``, so type checkers and editors read them.
 
 Where each part is derived
 --------------------------
@@ -53,6 +56,8 @@ Examples
 >>> np.allclose(q.to_matrix(), rl.rot_z(np.pi / 2))
 True
 """
+
+import types as _types
 
 from ._conventions import EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle, rodrigues
@@ -94,7 +99,7 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> _types.ModuleType:
     # rotlib.sym / rotlib.plot / rotlib.exercises load SymPy or matplotlib: only on first use
     # (rotlib.verify, the notebooks' one-line checks, needs numpy only but is not API of the maths)
     if name in ("sym", "plot", "exercises", "verify"):

@@ -68,8 +68,11 @@ class Sequence:
         return (0, 1, 2) if self.intrinsic else (2, 1, 0)
 
 
-def parse_sequence(seq: object) -> Sequence:
+def parse_sequence(seq: str) -> Sequence:
     """Check a sequence string and return its parsed form.
+
+    `seq` is typed ``str``, as the public functions declare it; the check is for untyped
+    callers (a notebook passing ``None`` or ``3``).
 
     Raises
     ------
@@ -109,7 +112,7 @@ def parse_sequence(seq: object) -> Sequence:
 
 
 def third_axis(i: int, j: int) -> int:
-    """The axis index that is neither `i` nor `j` (``i != j``)."""
+    """Return the axis index that is neither `i` nor `j` (``i != j``)."""
     return 3 - i - j
 
 

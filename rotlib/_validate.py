@@ -11,29 +11,26 @@ from __future__ import annotations
 from numbers import Real
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from ._kernels.tuning import EXACT_ROTATION
-
-UNIT_ATOL = 1e-6
-"""How far from 1 the norm of a 'unit' quaternion or vector may be before it is rejected."""
-
-ORTHOGONALITY_ATOL = 1e-6
-"""How far ``R.T @ R`` may be from the identity before a matrix is rejected as no rotation.
-
-The one tolerance of every rotation-matrix test in rotlib (``is_rotation_matrix``,
-``frame_to_matrix`` and every conversion from a matrix): loose enough for float32 matrices and
-for matrices printed to 7 decimals, tight enough to catch a wrong entry."""
+from ._tolerances import ORTHOGONALITY_ATOL, UNIT_ATOL  # the policy; the reasons are there
 
 
 def _describe(x: object) -> str:
+    """Name what `x` is, for an error message: its type and value, or an array's shape/dtype."""
     if isinstance(x, np.ndarray):
         return f"an array of shape {x.shape} and dtype {x.dtype}"
     return f"{type(x).__name__} {x!r}"[:120]
 
 
-def as_float_array(x: object, name: str) -> np.ndarray:
-    """`x` as a float64 array; TypeError for non-numeric input, ValueError for NaN/inf."""
+def as_float_array(x: ArrayLike, name: str) -> NDArray[np.float64]:
+    """Convert `x` to a float64 array; TypeError for non-numeric input, ValueError for NaN/inf.
+
+    `x` is what a public function was given, typed ``ArrayLike`` there; this is where anything
+    else that an untyped caller passes (a string, None, a ragged list) is turned away.
+    """
     if isinstance(x, (str, bytes)) or x is None:
         raise TypeError(
             f"{name} must be numeric (a number or an array of numbers), got {_describe(x)}"
@@ -56,8 +53,8 @@ def as_float_array(x: object, name: str) -> np.ndarray:
     return a
 
 
-def as_vectors(x: object, name: str, size: int = 3) -> np.ndarray:
-    """`x` as an array of shape ``(..., size)``."""
+def as_vectors(x: ArrayLike, name: str, size: int = 3) -> NDArray[np.float64]:
+    """Convert `x` to a float array of shape ``(..., size)``."""
     a = as_float_array(x, name)
     if a.ndim == 0 or a.shape[-1] != size:
         raise ValueError(
@@ -66,20 +63,21 @@ def as_vectors(x: object, name: str, size: int = 3) -> np.ndarray:
     return a
 
 
-def as_matrices(x: object, name: str) -> np.ndarray:
-    """`x` as an array of shape ``(..., 3, 3)``."""
+def as_matrices(x: ArrayLike, name: str) -> NDArray[np.float64]:
+    """Convert `x` to a float array of shape ``(..., 3, 3)``."""
     a = as_float_array(x, name)
     if a.ndim < 2 or a.shape[-2:] != (3, 3):
         raise ValueError(f"{name} must have shape (..., 3, 3), got shape {a.shape}")
     return a
 
 
-def as_angles(x: object, name: str) -> np.ndarray:
-    """`x` as an array of angles in radians, any shape."""
+def as_angles(x: ArrayLike, name: str) -> NDArray[np.float64]:
+    """Convert `x` to a float array of angles in radians, any shape."""
     return as_float_array(x, name)
 
 
-def as_euler_angles(x: object, name: str = "angles") -> np.ndarray:
+def as_euler_angles(x: ArrayLike, name: str = "angles") -> NDArray[np.float64]:
+    """Convert `x` to a float array of shape ``(..., 3)``: the three angles of a sequence."""
     a = as_float_array(x, name)
     if a.ndim == 0 or a.shape[-1] != 3:
         raise ValueError(
@@ -89,8 +87,8 @@ def as_euler_angles(x: object, name: str = "angles") -> np.ndarray:
     return a
 
 
-def unit_axes(axis: object, name: str = "axis") -> np.ndarray:
-    """`axis` of shape ``(..., 3)`` normalised to unit length; ValueError for a zero axis."""
+def unit_axes(axis: ArrayLike, name: str = "axis") -> NDArray[np.float64]:
+    """Normalise `axis` of shape ``(..., 3)`` to unit length; ValueError for a zero axis."""
     a = as_vectors(axis, name)
     # divide by the largest |component| first, so that squaring neither under- nor overflows
     m = kernels.max_abs(a, keepdims=True)
@@ -100,7 +98,7 @@ def unit_axes(axis: object, name: str = "axis") -> np.ndarray:
 
 
 def batch_shape(**batches: tuple[int, ...]) -> tuple[int, ...]:
-    """The broadcast of the named batch shapes; ValueError naming the arguments if they clash.
+    """Broadcast the named batch shapes; ValueError naming the arguments if they clash.
 
     >>> batch_shape(axis=(3,), angle=(5, 1))
     (5, 3)
@@ -115,7 +113,7 @@ def batch_shape(**batches: tuple[int, ...]) -> tuple[int, ...]:
         ) from None
 
 
-def check_unit(norm: np.ndarray, name: str, what: str = "quaternion") -> None:
+def check_unit(norm: NDArray[np.float64], name: str, what: str = "quaternion") -> None:
     """ValueError unless every entry of `norm` is within UNIT_ATOL of 1."""
     bad = np.abs(norm - 1.0) > UNIT_ATOL
     if np.any(bad):
@@ -126,13 +124,13 @@ def check_unit(norm: np.ndarray, name: str, what: str = "quaternion") -> None:
         )
 
 
-def rotation_errors(R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per matrix: the largest entry of ``|R.T @ R - I|`` and the determinant."""
+def rotation_errors(R: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Compute, per matrix, the largest entry of ``|R.T @ R - I|`` and the determinant."""
     return kernels.rotation_errors(R)
 
 
-def is_rotation(R: np.ndarray, atol: float = ORTHOGONALITY_ATOL) -> np.ndarray:
-    """The one rotation test of the library: orthogonal within `atol` and determinant > 0.
+def is_rotation(R: NDArray[np.float64], atol: float = ORTHOGONALITY_ATOL) -> NDArray[np.bool_]:
+    """Test for rotations, the one test of the library: orthogonal within `atol`, det > 0.
 
     Orthogonal within `atol` means every entry of ``R.T @ R - I`` is at most `atol` in size. Then
     det R is +-1 to within about 3 `atol`, so its *sign* tells a rotation from a reflection, for
@@ -143,8 +141,8 @@ def is_rotation(R: np.ndarray, atol: float = ORTHOGONALITY_ATOL) -> np.ndarray:
 
 
 def check_rotation_matrices(
-    R: np.ndarray, name: str = "R", atol: float = ORTHOGONALITY_ATOL
-) -> np.ndarray:
+    R: NDArray[np.float64], name: str = "R", atol: float = ORTHOGONALITY_ATOL
+) -> NDArray[np.bool_]:
     """ValueError unless every matrix in `R` passes :func:`is_rotation` (orthogonal, det > 0).
 
     Returns the mask of the matrices that are rotations only within `atol`, not to rounding
@@ -168,18 +166,23 @@ def check_rotation_matrices(
 
 
 def is_real_number(x: object) -> bool:
+    """Whether `x` is a real number (int, float, numpy's too), not a bool."""
     return isinstance(x, Real) and not isinstance(x, bool)
 
 
-def check_flag(value: object, name: str) -> bool:
-    """A yes/no option: True or False (numpy's bool too), nothing else ("no" is not False)."""
+# The checks of options below take the type that the public function declares (a bool, an int,
+# a str, a float) and check it again at run time, for the notebooks' untyped callers.
+
+
+def check_flag(value: bool, name: str) -> bool:
+    """Check a yes/no option: True or False (numpy's bool too), nothing else ("no" is not False)."""
     if not isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be True or False, got {type(value).__name__} {value!r}")
     return bool(value)
 
 
-def check_index(value: object, name: str, choices: tuple[int, ...], described: str) -> int:
-    """An integer option such as an axis index; a bool or a float is a TypeError, not 1 or 2.
+def check_index(value: int, name: str, choices: tuple[int, ...], described: str) -> int:
+    """Check an integer option such as an axis index; a bool or a float is a TypeError.
 
     `described` says what the choices mean, e.g. ``"0 (x), 1 (y) or 2 (z)"``.
     """
@@ -192,8 +195,8 @@ def check_index(value: object, name: str, choices: tuple[int, ...], described: s
     return int(value)
 
 
-def batch_shape_arg(n: object, name: str) -> tuple[int, ...]:
-    """A batch shape given as an int or a tuple of ints (not negative, not a float or a bool)."""
+def batch_shape_arg(n: int | tuple[int, ...], name: str) -> tuple[int, ...]:
+    """Check a batch shape given as an int or a tuple of ints (not negative, no float or bool)."""
     items = tuple(n) if isinstance(n, (tuple, list)) else (n,)
     for d in items:
         if isinstance(d, (bool, np.bool_)) or not isinstance(d, (int, np.integer)):
@@ -203,7 +206,8 @@ def batch_shape_arg(n: object, name: str) -> tuple[int, ...]:
     return tuple(int(d) for d in items)
 
 
-def check_choice(value: object, name: str, choices: tuple[str, ...]) -> str:
+def check_choice(value: str, name: str, choices: tuple[str, ...]) -> str:
+    """Check a string option against its `choices`; ValueError listing them."""
     if not isinstance(value, str) or value not in choices:
         raise ValueError(
             f"unknown {name} {value!r}; expected one of: " + ", ".join(repr(c) for c in choices)
@@ -211,7 +215,8 @@ def check_choice(value: object, name: str, choices: tuple[str, ...]) -> str:
     return value
 
 
-def check_tolerance(atol: object) -> float:
-    if not is_real_number(atol) or not np.isfinite(atol) or atol < 0:  # type: ignore[arg-type]
+def check_tolerance(atol: float) -> float:
+    """Check a tolerance: a finite non-negative real number (not a bool); ValueError else."""
+    if not is_real_number(atol) or not np.isfinite(atol) or atol < 0:
         raise ValueError(f"atol must be a finite non-negative number, got {atol!r}")
-    return float(atol)  # type: ignore[arg-type]
+    return float(atol)

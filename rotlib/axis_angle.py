@@ -14,6 +14,7 @@ Notebook 04_axis_angle derives both, step by step.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from . import _validate as v
@@ -21,7 +22,7 @@ from . import _validate as v
 __all__ = ["axis_angle_to_matrix", "matrix_to_axis_angle", "rodrigues"]
 
 
-def rodrigues(vec: object, axis: object, angle: object) -> np.ndarray:
+def rodrigues(vec: ArrayLike, axis: ArrayLike, angle: ArrayLike) -> NDArray[np.float64]:
     r"""Rotate vectors about an axis by an angle, with Rodrigues' formula.
 
     Parameters
@@ -36,6 +37,12 @@ def rodrigues(vec: object, axis: object, angle: object) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., 3)
+
+    See Also
+    --------
+    axis_angle_to_matrix : The matrix of the same rotation.
+    rotlib.Quaternion.rotate : The same rotation through a quaternion.
+    rotlib.sym.rodrigues : The same formula in SymPy.
 
     Notes
     -----
@@ -60,8 +67,8 @@ def rodrigues(vec: object, axis: object, angle: object) -> np.ndarray:
     return c * vv + (1.0 - c) * a_dot_v * a + s * np.cross(a, vv)
 
 
-def axis_angle_to_matrix(axis: object, angle: object) -> np.ndarray:
-    r"""The rotation matrix of an axis and an angle.
+def axis_angle_to_matrix(axis: ArrayLike, angle: ArrayLike) -> NDArray[np.float64]:
+    r"""Rotation matrix of an axis and an angle.
 
     .. math:: R(\theta, a) = I + \sin\theta\,[a]_\times + (1-\cos\theta)\,[a]_\times^2
 
@@ -75,6 +82,12 @@ def axis_angle_to_matrix(axis: object, angle: object) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    matrix_to_axis_angle : The way back, with θ in [0, π].
+    rodrigues : The same rotation applied to vectors.
+    rotlib.Quaternion.from_axis_angle : The quaternion of the same rotation.
 
     Notes
     -----
@@ -95,7 +108,7 @@ def axis_angle_to_matrix(axis: object, angle: object) -> np.ndarray:
     return kernels.axis_angle_matrix(a, th)  # cos θ I + (1 - cos θ) a a^T + sin θ [a]x
 
 
-def matrix_to_axis_angle(R: object) -> tuple[np.ndarray, np.ndarray]:
+def matrix_to_axis_angle(R: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""Axis and angle of rotation matrices, with the angle in [0, π].
 
     Parameters
@@ -114,6 +127,11 @@ def matrix_to_axis_angle(R: object) -> tuple[np.ndarray, np.ndarray]:
         angle, the shorter way round. (``Quaternion.to_axis_angle`` gives θ in [0, 2π] instead:
         q and -q are different quaternions, with (a, θ) and (-a, 2π - θ); notebook
         06_rotation_by_quaternions shows that double cover with it.)
+
+    See Also
+    --------
+    axis_angle_to_matrix : The way back.
+    rotlib.Quaternion.to_axis_angle : The same from a quaternion, with θ in [0, 2π].
 
     Notes
     -----

@@ -19,6 +19,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from . import _validate as v
@@ -30,26 +31,29 @@ FRAMES = ("world", "body")
 METHODS = ("exp", "euler", "rk4")
 
 
-def _pure(omega: np.ndarray) -> np.ndarray:
-    """The pure quaternion (0, omega)."""
+def _pure(omega: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Return the pure quaternion (0, omega)."""
     out = np.zeros(omega.shape[:-1] + (4,))
     out[..., 1:] = omega
     return out
 
 
-def _derivative_array(q: np.ndarray, omega: np.ndarray, frame: str) -> np.ndarray:
+def _derivative_array(
+    q: NDArray[np.float64], omega: NDArray[np.float64], frame: str
+) -> NDArray[np.float64]:
     w = _pure(omega)
     return 0.5 * (kernels.mul(w, q) if frame == "world" else kernels.mul(q, w))
 
 
-def _quaternion_arg(q: object, name: str) -> np.ndarray:
+def _quaternion_arg(q: Quaternion, name: str) -> NDArray[np.float64]:
+    """Return ``q.array``; TypeError naming `name` if `q` is no Quaternion (an untyped caller)."""
     if not isinstance(q, Quaternion):
         raise TypeError(f"{name} must be a rotlib.Quaternion, got {type(q).__name__}")
     return q.array
 
 
-def quaternion_derivative(q: Quaternion, omega: object, frame: str = "world") -> Quaternion:
-    r"""The time derivative :math:`\dot q` of an orientation turning at angular velocity ω.
+def quaternion_derivative(q: Quaternion, omega: ArrayLike, frame: str = "world") -> Quaternion:
+    r"""Time derivative :math:`\dot q` of an orientation turning at angular velocity ω.
 
     Parameters
     ----------
@@ -64,6 +68,11 @@ def quaternion_derivative(q: Quaternion, omega: object, frame: str = "world") ->
     Returns
     -------
     Quaternion
+
+    See Also
+    --------
+    angular_velocity : The way back, ω from q and :math:`\dot q`.
+    integrate_angular_velocity : Solve :math:`\dot q = \frac12\omega q` over time.
 
     Notes
     -----
@@ -86,8 +95,8 @@ def quaternion_derivative(q: Quaternion, omega: object, frame: str = "world") ->
     return Quaternion._wrap(_derivative_array(a, w, frame))
 
 
-def angular_velocity(q: Quaternion, q_dot: Quaternion, frame: str = "world") -> np.ndarray:
-    r"""The angular velocity ω of an orientation q changing at rate :math:`\dot q`.
+def angular_velocity(q: Quaternion, q_dot: Quaternion, frame: str = "world") -> NDArray[np.float64]:
+    r"""Angular velocity ω of an orientation q changing at rate :math:`\dot q`.
 
     The inverse of :func:`quaternion_derivative`: :math:`\omega = 2\,\dot q\,q^{-1}` (world) or
     :math:`2\,q^{-1}\dot q` (body), vector part.
@@ -97,10 +106,15 @@ def angular_velocity(q: Quaternion, q_dot: Quaternion, frame: str = "world") -> 
     q, q_dot : Quaternion
         Orientation (non-zero) and its time derivative.
     frame : {"world", "body"}
+        The coordinates ω is returned in, as in :func:`quaternion_derivative`.
 
     Returns
     -------
     ndarray, shape (..., 3)
+
+    See Also
+    --------
+    quaternion_derivative : The way back, :math:`\dot q` from q and ω.
 
     Notes
     -----
@@ -126,8 +140,10 @@ def angular_velocity(q: Quaternion, q_dot: Quaternion, frame: str = "world") -> 
     return 2.0 * prod[..., 1:]
 
 
-def _sample_omega(omega: Callable[[float], object], times: np.ndarray) -> np.ndarray:
-    """omega at each of `times`, shape (len(times), ..., 3)."""
+def _sample_omega(
+    omega: Callable[[float], ArrayLike], times: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """Evaluate omega at each of `times`: shape (len(times), ..., 3)."""
     values = [v.as_vectors(omega(float(t)), "omega(t)") for t in times]
     try:
         return np.stack(np.broadcast_arrays(*values))
@@ -137,8 +153,8 @@ def _sample_omega(omega: Callable[[float], object], times: np.ndarray) -> np.nda
 
 def integrate_angular_velocity(
     q0: Quaternion,
-    omega: Callable[[float], object] | object,
-    t: object,
+    omega: Callable[[float], ArrayLike] | ArrayLike,
+    t: ArrayLike,
     method: str = "exp",
     frame: str = "world",
     normalize: bool = False,
@@ -172,6 +188,11 @@ def integrate_angular_velocity(
     Returns
     -------
     Quaternion, shape (T, ...)
+
+    See Also
+    --------
+    quaternion_derivative : The right-hand side :math:`\dot q` that is integrated.
+    rotlib.Quaternion.exp : The exact step of ``"exp"``.
 
     Notes
     -----
@@ -223,7 +244,7 @@ def integrate_angular_velocity(
         kernels.integrate_exp(out, a0, w, h, frame == "world")
         return Quaternion._wrap(out)
 
-    def f(q, wk):
+    def f(q: NDArray[np.float64], wk: NDArray[np.float64]) -> NDArray[np.float64]:
         return _derivative_array(q, wk, frame)
 
     q = np.broadcast_to(a0, batch + (4,)).copy()
@@ -232,6 +253,7 @@ def integrate_angular_velocity(
         if method == "euler":
             q = q + hk * f(q, w[k])
         else:
+            assert w_mid is not None  # rk4 sampled the mid-steps above
             k1 = f(q, w[k])
             k2 = f(q + 0.5 * hk * k1, w_mid[k])
             k3 = f(q + 0.5 * hk * k2, w_mid[k])

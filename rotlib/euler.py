@@ -37,11 +37,12 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from . import _validate as v
-from ._conventions import EULER_SEQUENCES, parse_sequence
-from ._kernels.tuning import GIMBAL_LOCK_TOL  # noqa: F401  (the lock threshold, documented there)
+from ._conventions import EULER_SEQUENCES, Sequence, parse_sequence
+from ._tolerances import GIMBAL_LOCK_TOL  # noqa: F401  (the lock threshold, documented there)
 
 __all__ = ["EULER_SEQUENCES", "GimbalLockWarning", "euler_to_matrix", "matrix_to_euler"]
 
@@ -61,14 +62,14 @@ class GimbalLockWarning(UserWarning):
     """
 
 
-def _euler_to_quaternion_array(angles: object, seq: str) -> np.ndarray:
-    """Checked angles -> the product of the three elementary quaternions (one kernel pass)."""
+def _euler_to_quaternion_array(angles: ArrayLike, seq: str) -> NDArray[np.float64]:
+    """Check the angles and multiply the three elementary quaternions (one kernel pass)."""
     sq = parse_sequence(seq)
     return kernels.euler_to_quaternion(v.as_euler_angles(angles), sq)
 
 
-def euler_to_matrix(angles: object, seq: str) -> np.ndarray:
-    r"""The rotation matrix of Euler or Tait-Bryan angles.
+def euler_to_matrix(angles: ArrayLike, seq: str) -> NDArray[np.float64]:
+    r"""Rotation matrix of Euler or Tait-Bryan angles.
 
     Parameters
     ----------
@@ -86,6 +87,12 @@ def euler_to_matrix(angles: object, seq: str) -> np.ndarray:
     ------
     ValueError
         For an invalid sequence (the message lists the valid ones) or angles of the wrong shape.
+
+    See Also
+    --------
+    matrix_to_euler : The way back.
+    rotlib.Quaternion.from_euler : The quaternion of the same rotation.
+    rotlib.sym.euler_to_matrix : The same product in SymPy.
 
     Notes
     -----
@@ -110,7 +117,9 @@ def euler_to_matrix(angles: object, seq: str) -> np.ndarray:
     return kernels.to_matrix(_euler_to_quaternion_array(angles, seq))
 
 
-def _matrix_to_euler_array(M: np.ndarray, seq: str, warn: bool = True) -> np.ndarray:
+def _matrix_to_euler_array(
+    M: NDArray[np.float64], seq: str, warn: bool = True
+) -> NDArray[np.float64]:
     sq = parse_sequence(seq)
     angles, locked = kernels.matrix_to_euler(M, sq)
     if warn and np.any(locked):
@@ -118,7 +127,7 @@ def _matrix_to_euler_array(M: np.ndarray, seq: str, warn: bool = True) -> np.nda
     return angles
 
 
-def _warn_lock(sq, betas: np.ndarray, n_locked: int, n_total: int) -> None:
+def _warn_lock(sq: Sequence, betas: NDArray[np.float64], n_locked: int, n_total: int) -> None:
     if sq.proper:
         values = sorted({"0" if abs(b) < 1 else "pi" for b in np.atleast_1d(betas)})
     else:
@@ -134,7 +143,7 @@ def _warn_lock(sq, betas: np.ndarray, n_locked: int, n_total: int) -> None:
     )
 
 
-def matrix_to_euler(R: object, seq: str) -> np.ndarray:
+def matrix_to_euler(R: ArrayLike, seq: str) -> NDArray[np.float64]:
     r"""Euler or Tait-Bryan angles of rotation matrices.
 
     Parameters
@@ -160,6 +169,11 @@ def matrix_to_euler(R: object, seq: str) -> np.ndarray:
     ------
     ValueError
         For an invalid sequence, a wrong shape, or a matrix that is not a rotation.
+
+    See Also
+    --------
+    euler_to_matrix : The way back.
+    rotlib.Quaternion.to_euler : The same from a quaternion.
 
     Notes
     -----
@@ -188,3 +202,61 @@ def matrix_to_euler(R: object, seq: str) -> np.ndarray:
     parse_sequence(seq)
     inexact = v.check_rotation_matrices(M, "R")  # rotations only within the tolerance
     return _matrix_to_euler_array(kernels.nearest_rotation(M, inexact), seq)
+
+
+def gimbal_map(angles: ArrayLike, seq: str) -> NDArray[np.float64]:
+    r"""Gimbal map of notebook 02: the matrix whose columns are the three rotation axes.
+
+    For an intrinsic sequence *ijk* (proper Euler or Tait-Bryan) with angles
+    :math:`(\alpha, \beta, \gamma)` the columns are, in world coordinates, the first axis
+    :math:`e_i`, the second axis after the first turn :math:`R_i(\alpha) e_j`, and the third axis
+    after the first two turns :math:`R_i(\alpha) R_j(\beta) e_k`. Ring rates
+    :math:`(\dot\alpha, \dot\beta, \dot\gamma)` of a gimbal turn the body about
+    :math:`J (\dot\alpha, \dot\beta, \dot\gamma)^T`.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        :math:`(\alpha, \beta, \gamma)` in radians.
+    seq : str
+        An intrinsic (upper-case) sequence such as ``'ZYX'`` or ``'ZXZ'``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        For an extrinsic (lower-case) or invalid sequence, or angles of the wrong shape.
+
+    See Also
+    --------
+    euler_to_matrix : the rotation of the same angles.
+    matrix_to_euler : reads the angles back; it warns where this map is singular.
+
+    Notes
+    -----
+    J is singular exactly at the gimbal lock: its smallest singular value is
+    :math:`\sqrt{1 - |\cos\beta|}` for proper Euler angles and :math:`\sqrt{1 - |\sin\beta|}` for
+    Tait-Bryan angles (notebooks 02, 03). ``rotlib.plot``'s Euler explorer reads it out, and
+    ``rotlib.plot.gimbal_map`` is this function.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlib.euler import gimbal_map
+    >>> bool(np.allclose(gimbal_map([0.0, 0.0, 0.0], "ZYX"), [[0, 0, 1], [0, 1, 0], [1, 0, 0]]))
+    True
+    >>> round(float(np.linalg.det(gimbal_map([0.3, np.pi / 2, 0.1], "ZYX"))), 12)  # locked
+    0.0
+    """
+    sq = parse_sequence(seq)
+    if not sq.intrinsic:
+        raise ValueError(f"gimbal_map needs an intrinsic (upper-case) sequence, got {seq!r}")
+    i, j, k = sq.axes
+    ang = np.asarray(v.as_euler_angles(angles), dtype=float)
+    R1 = kernels.elementary_rotation(i, ang[..., 0])
+    R12 = R1 @ kernels.elementary_rotation(j, ang[..., 1])
+    first = np.broadcast_to(np.eye(3)[:, i], R1.shape[:-1])
+    return np.stack([first, R1[..., :, j], R12[..., :, k]], axis=-1)

@@ -17,6 +17,7 @@ Notebook 07_interpolation derives these (the lecture's axis-angle schemes: 04_ax
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from . import _validate as v
@@ -25,23 +26,24 @@ from .quaternion import Quaternion
 __all__ = ["axis_angle_lerp", "axis_angle_slerp", "lerp", "nlerp", "slerp", "slerp_vectors"]
 
 
-def _as_quaternion_array(q: object, name: str) -> np.ndarray:
+def _as_quaternion_array(q: Quaternion, name: str) -> NDArray[np.float64]:
+    """Return ``q.array``; TypeError naming `name` if `q` is no Quaternion (an untyped caller)."""
     if isinstance(q, Quaternion):
         return q.array
     raise TypeError(f"{name} must be a rotlib.Quaternion, got {type(q).__name__}")
 
 
-def _unit_quaternions(q: object, name: str) -> np.ndarray:
+def _unit_quaternions(q: Quaternion, name: str) -> NDArray[np.float64]:
     a = _as_quaternion_array(q, name)
     v.check_unit(kernels.norm(a), name)
     return a
 
 
-def _t_array(t: object) -> np.ndarray:
+def _t_array(t: ArrayLike) -> NDArray[np.float64]:
     return v.as_float_array(t, "t")
 
 
-def lerp(q0: Quaternion, q1: Quaternion, t: object) -> Quaternion:
+def lerp(q0: Quaternion, q1: Quaternion, t: ArrayLike) -> Quaternion:
     r"""Linear interpolation :math:`(1-t)\,q_0 + t\,q_1`, not normalised.
 
     Shows what goes wrong without normalisation: the result leaves the unit sphere.
@@ -49,8 +51,19 @@ def lerp(q0: Quaternion, q1: Quaternion, t: object) -> Quaternion:
     Parameters
     ----------
     q0, q1 : Quaternion
+        The endpoints, at t = 0 and t = 1.
     t : float or array_like
         Broadcasts against the quaternions' batch shape.
+
+    Returns
+    -------
+    Quaternion
+        Not unit quaternions: inside the unit sphere between the endpoints.
+
+    See Also
+    --------
+    nlerp : The chord normalised.
+    slerp : The great arc at constant speed.
 
     Notes
     -----
@@ -74,7 +87,7 @@ def lerp(q0: Quaternion, q1: Quaternion, t: object) -> Quaternion:
     return Quaternion._wrap((1.0 - tt) * a0 + tt * a1)
 
 
-def nlerp(q0: Quaternion, q1: Quaternion, t: object, shortest: bool = True) -> Quaternion:
+def nlerp(q0: Quaternion, q1: Quaternion, t: ArrayLike, shortest: bool = True) -> Quaternion:
     r"""Normalised linear interpolation :math:`\frac{(1-t)q_0 + tq_1}{|(1-t)q_0 + tq_1|}`.
 
     The lecture's quaternion "lerp": on the right great arc, but faster in the middle than at
@@ -85,14 +98,25 @@ def nlerp(q0: Quaternion, q1: Quaternion, t: object, shortest: bool = True) -> Q
     q0, q1 : Quaternion
         Unit quaternions.
     t : float or array_like
+        Broadcasts against the quaternions' batch shape.
     shortest : bool, default True
         Flip q1 to -q1 (the same rotation) when :math:`q_0\cdot q_1 < 0`.
+
+    Returns
+    -------
+    Quaternion
+        Unit quaternions.
 
     Raises
     ------
     ValueError
         If the chord passes through 0 (q1 = -q0 at t = 1/2 with ``shortest=False``): the lecture's
         "the result is not defined when = 0".
+
+    See Also
+    --------
+    lerp : The chord, not normalised.
+    slerp : The same path at constant speed.
 
     Notes
     -----
@@ -124,7 +148,7 @@ def nlerp(q0: Quaternion, q1: Quaternion, t: object, shortest: bool = True) -> Q
     return Quaternion._wrap(chord / n[..., None])
 
 
-def slerp(q0: Quaternion, q1: Quaternion, t: object, shortest: bool = True) -> Quaternion:
+def slerp(q0: Quaternion, q1: Quaternion, t: ArrayLike, shortest: bool = True) -> Quaternion:
     r"""Spherical linear interpolation of unit quaternions, at constant angular speed.
 
     Parameters
@@ -141,6 +165,13 @@ def slerp(q0: Quaternion, q1: Quaternion, t: object, shortest: bool = True) -> Q
     -------
     Quaternion
         Unit quaternions, ``q0`` at t = 0 and ``q1`` (or ``-q1``) at t = 1.
+
+    See Also
+    --------
+    nlerp, lerp : The chord, normalised or not.
+    slerp_vectors : The same formula for unit 3-vectors.
+    axis_angle_slerp : The lecture's axis-angle scheme.
+    rotlib.Quaternion.__pow__ : :math:`(q_1 q_0^*)^t q_0`, the same curve.
 
     Notes
     -----
@@ -172,7 +203,7 @@ def slerp(q0: Quaternion, q1: Quaternion, t: object, shortest: bool = True) -> Q
     return Quaternion._wrap(kernels.slerp(a0, a1, tt, shortest=shortest))
 
 
-def slerp_vectors(u: object, w: object, t: object) -> np.ndarray:
+def slerp_vectors(u: ArrayLike, w: ArrayLike, t: ArrayLike) -> NDArray[np.float64]:
     r"""Spherical linear interpolation of unit 3-vectors (the lecture's first slerp slide).
 
     .. math:: w(t) = \frac{\sin(1-t)\theta}{\sin\theta}u + \frac{\sin t\theta}{\sin\theta}w
@@ -182,12 +213,18 @@ def slerp_vectors(u: object, w: object, t: object) -> np.ndarray:
     u, w : array_like, shape (..., 3)
         Unit vectors (norm 1 within 1e-6).
     t : float or array_like
+        Broadcasts against the vectors' batch shape.
 
     Returns
     -------
     ndarray, shape (..., 3)
         Unit vectors at angle tθ from u, in the plane of u and w. For w = -u the plane is not
         unique; a fixed perpendicular is used.
+
+    See Also
+    --------
+    slerp : The same formula for unit quaternions.
+    axis_angle_slerp : Uses it for the axis.
 
     Notes
     -----
@@ -208,8 +245,10 @@ def slerp_vectors(u: object, w: object, t: object) -> np.ndarray:
     return kernels.slerp(a0, a1, tt)  # sin((1-t)θ)/sin θ u + sin(tθ)/sin θ w, cos θ = u·w
 
 
-def _axis_angle_endpoints(axis0, angle0, axis1, angle1, t):
-    """Checked unit axes a, b, the blended angle (1 - t) phi + t psi, and t as an array."""
+def _axis_angle_endpoints(
+    axis0: ArrayLike, angle0: ArrayLike, axis1: ArrayLike, angle1: ArrayLike, t: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Check the inputs: unit axes a, b, the blended angle (1 - t) phi + t psi, t as an array."""
     a = v.unit_axes(axis0, "axis0")
     b = v.unit_axes(axis1, "axis1")
     phi = v.as_angles(angle0, "angle0")
@@ -221,8 +260,10 @@ def _axis_angle_endpoints(axis0, angle0, axis1, angle1, t):
     return a, b, (1.0 - tt) * phi + tt * psi, tt
 
 
-def axis_angle_lerp(axis0: object, angle0: object, axis1: object, angle1: object, t: object):
-    r"""The lecture's axis-angle lerp: blend the angles and the axes linearly.
+def axis_angle_lerp(
+    axis0: ArrayLike, angle0: ArrayLike, axis1: ArrayLike, angle1: ArrayLike, t: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    r"""Axis-angle lerp of the lecture: blend the angles and the axes linearly.
 
     .. math:: R\Big((1-t)\varphi + t\psi,\; \frac{(1-t)a + tb}{|(1-t)a + tb|}\Big)
 
@@ -237,16 +278,24 @@ def axis_angle_lerp(axis0: object, angle0: object, axis1: object, angle1: object
     angle0, angle1 : float or array_like
         Angles φ, ψ in radians.
     t : float or array_like
+        Broadcasts against the batch shape of the axes and angles.
 
     Returns
     -------
     axis : ndarray, shape (..., 3)
+        The normalised blend of the axes.
     angle : ndarray, shape (...)
+        :math:`(1-t)\varphi + t\psi`.
 
     Raises
     ------
     ValueError
         Where :math:`(1-t)a + tb = 0`.
+
+    See Also
+    --------
+    axis_angle_slerp : The axis slerped instead.
+    slerp : Quaternion slerp, which fixes both schemes.
 
     Notes
     -----
@@ -267,8 +316,10 @@ def axis_angle_lerp(axis0: object, angle0: object, axis1: object, angle1: object
     return blend / n[..., None], angle
 
 
-def axis_angle_slerp(axis0: object, angle0: object, axis1: object, angle1: object, t: object):
-    r"""The lecture's axis-angle slerp: angle :math:`(1-t)\varphi + t\psi`, axis slerped.
+def axis_angle_slerp(
+    axis0: ArrayLike, angle0: ArrayLike, axis1: ArrayLike, angle1: ArrayLike, t: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    r"""Axis-angle slerp of the lecture: angle :math:`(1-t)\varphi + t\psi`, axis slerped.
 
     .. math:: R\Big((1-t)\varphi + t\psi,\; \frac{\sin(1-t)\theta}{\sin\theta}a
               + \frac{\sin t\theta}{\sin\theta}b\Big), \qquad \cos\theta = a\cdot b
@@ -277,6 +328,12 @@ def axis_angle_slerp(axis0: object, angle0: object, axis1: object, angle1: objec
     angle and the axis are blended separately); quaternion slerp fixes that.
 
     Parameters and returns as in :func:`axis_angle_lerp`.
+
+    See Also
+    --------
+    axis_angle_lerp : The axis blended linearly.
+    slerp_vectors : The slerp of the axis.
+    slerp : Quaternion slerp, at constant speed as a whole.
 
     Notes
     -----

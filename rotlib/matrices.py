@@ -10,6 +10,7 @@ transforms them back. Derived in notebook 01_rotation_matrix (the cross-product 
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from . import _validate as v
@@ -17,13 +18,29 @@ from . import _validate as v
 __all__ = ["frame_to_matrix", "is_rotation_matrix", "rot_axis", "rot_x", "rot_y", "rot_z", "skew"]
 
 
-def rot_axis(axis: int, angle: object) -> np.ndarray:
+def rot_axis(axis: int, angle: ArrayLike) -> NDArray[np.float64]:
     r"""Rotation by `angle` about the coordinate axis with index `axis` (0 = x, 1 = y, 2 = z).
 
     The one function behind :func:`rot_x`, :func:`rot_y` and :func:`rot_z` (and, through the
     same table of entries, behind ``rotlib.sym.rot_axis``): with j, k the next two axes in
     cyclic order, :math:`R_{jj} = R_{kk} = \cos\varphi`, :math:`R_{kj} = \sin\varphi = -R_{jk}`,
     :math:`R_{ii} = 1`. Notebook 01_rotation_matrix.
+
+    Parameters
+    ----------
+    axis : {0, 1, 2}
+        The coordinate axis: 0 (x), 1 (y) or 2 (z); a bool or a float is a TypeError.
+    angle : float or array_like, shape (...)
+        Angle in radians (right-hand rule about the axis).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    rot_x, rot_y, rot_z : The three cases, with their matrices written out.
+    rotlib.axis_angle_to_matrix : Rotation about any axis.
 
     Examples
     --------
@@ -35,7 +52,7 @@ def rot_axis(axis: int, angle: object) -> np.ndarray:
     return kernels.elementary_rotation(axis, v.as_angles(angle, "angle"))
 
 
-def rot_x(angle: object) -> np.ndarray:
+def rot_x(angle: ArrayLike) -> NDArray[np.float64]:
     r"""Rotation matrix about the x axis.
 
     Parameters
@@ -46,6 +63,10 @@ def rot_x(angle: object) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    rot_y, rot_z, rot_axis : The other coordinate axes.
 
     Notes
     -----
@@ -63,7 +84,7 @@ def rot_x(angle: object) -> np.ndarray:
     return rot_axis(0, angle)
 
 
-def rot_y(angle: object) -> np.ndarray:
+def rot_y(angle: ArrayLike) -> NDArray[np.float64]:
     r"""Rotation matrix about the y axis.
 
     Parameters
@@ -74,6 +95,10 @@ def rot_y(angle: object) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    rot_x, rot_z, rot_axis : The other coordinate axes.
 
     Notes
     -----
@@ -91,7 +116,7 @@ def rot_y(angle: object) -> np.ndarray:
     return rot_axis(1, angle)
 
 
-def rot_z(angle: object) -> np.ndarray:
+def rot_z(angle: ArrayLike) -> NDArray[np.float64]:
     r"""Rotation matrix about the z axis.
 
     Parameters
@@ -102,6 +127,10 @@ def rot_z(angle: object) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    rot_x, rot_y, rot_axis : The other coordinate axes.
 
     Notes
     -----
@@ -121,17 +150,23 @@ def rot_z(angle: object) -> np.ndarray:
     return rot_axis(2, angle)
 
 
-def skew(vec: object) -> np.ndarray:
-    r"""The cross-product matrix :math:`[u]_\times`, so that ``skew(u) @ w == cross(u, w)``.
+def skew(vec: ArrayLike) -> NDArray[np.float64]:
+    r"""Cross-product matrix :math:`[u]_\times`, so that ``skew(u) @ w == cross(u, w)``.
 
     Parameters
     ----------
     vec : array_like, shape (..., 3)
+        The vector u.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
         Antisymmetric: ``skew(u).T == -skew(u)``.
+
+    See Also
+    --------
+    rotlib.axis_angle_to_matrix : :math:`I + \sin\theta\,[a]_\times + (1-\cos\theta)[a]_\times^2`.
+    rotlib.sym.skew : The same matrix in SymPy.
 
     Notes
     -----
@@ -150,7 +185,9 @@ def skew(vec: object) -> np.ndarray:
     return kernels.skew(v.as_vectors(vec, "vec"))
 
 
-def is_rotation_matrix(R: object, atol: float = v.ORTHOGONALITY_ATOL) -> np.ndarray | bool:
+def is_rotation_matrix(
+    R: ArrayLike, atol: float = v.ORTHOGONALITY_ATOL
+) -> NDArray[np.bool_] | bool:
     r"""Whether `R` is a rotation matrix: :math:`R^T R = I` within `atol` and :math:`\det R > 0`.
 
     The same test as every conversion from a matrix applies (see ``rotlib``'s conventions), so a
@@ -174,6 +211,11 @@ def is_rotation_matrix(R: object, atol: float = v.ORTHOGONALITY_ATOL) -> np.ndar
     ValueError
         If `R` does not have shape (..., 3, 3), has NaN/inf entries, or `atol` is negative.
 
+    See Also
+    --------
+    frame_to_matrix : The same test on a frame's basis vectors.
+    rotlib.Quaternion.from_matrix : A conversion that applies the test.
+
     Notes
     -----
     Notebook 01_rotation_matrix derives it.
@@ -193,9 +235,9 @@ def is_rotation_matrix(R: object, atol: float = v.ORTHOGONALITY_ATOL) -> np.ndar
 
 
 def frame_to_matrix(
-    i: object, j: object, k: object, atol: float = v.ORTHOGONALITY_ATOL
-) -> np.ndarray:
-    r"""The rotation matrix whose columns are the frame's basis vectors `i`, `j`, `k`.
+    i: ArrayLike, j: ArrayLike, k: ArrayLike, atol: float = v.ORTHOGONALITY_ATOL
+) -> NDArray[np.float64]:
+    r"""Rotation matrix whose columns are the frame's basis vectors `i`, `j`, `k`.
 
     This is the lecture's first slide: a frame with orthonormal basis vectors i, j, k (written
     in world coordinates) *is* the rotation ``R = [i j k]`` that takes body coordinates to world
@@ -216,6 +258,10 @@ def frame_to_matrix(
     ------
     ValueError
         If the vectors are not orthonormal or form a left-handed frame (``i x j = -k``).
+
+    See Also
+    --------
+    is_rotation_matrix : The same test on a matrix.
 
     Notes
     -----

@@ -16,20 +16,29 @@ and every operation broadcasts over the leading axes; one quaternion is the shap
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterator, Sequence
+from types import EllipsisType
+from typing import NoReturn, SupportsIndex, TypeAlias
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as kernels
 from . import _validate as v
 
 __all__ = ["Quaternion"]
 
-
-def _components_or_scalar(other: object) -> np.ndarray | None:
-    """The (..., 4) array of a Quaternion, or None for a real number / real array."""
-    if isinstance(other, Quaternion):
-        return other._a
-    return None
+_IndexItem: TypeAlias = (
+    SupportsIndex
+    | slice
+    | EllipsisType
+    | Sequence[int]
+    | NDArray[np.integer]
+    | NDArray[np.bool_]
+    | None
+)
+_Index: TypeAlias = _IndexItem | tuple[_IndexItem, ...]
+"""What ``q[index]`` takes: numpy's basic and advanced indices, applied to the batch axes."""
 
 
 class Quaternion:
@@ -76,7 +85,9 @@ class Quaternion:
     __slots__ = ("_a",)
     __array_ufunc__ = None  # numpy defers to our operators: ndarray * Quaternion -> __rmul__
 
-    def __init__(self, s: object, x: object = 0.0, y: object = 0.0, z: object = 0.0) -> None:
+    def __init__(
+        self, s: ArrayLike, x: ArrayLike = 0.0, y: ArrayLike = 0.0, z: ArrayLike = 0.0
+    ) -> None:
         parts = [v.as_float_array(c, name) for c, name in ((s, "s"), (x, "x"), (y, "y"), (z, "z"))]
         try:
             a = np.stack(np.broadcast_arrays(*parts), axis=-1)
@@ -91,21 +102,30 @@ class Quaternion:
     # --- construction -------------------------------------------------------------------------
 
     @classmethod
-    def _wrap(cls, a: np.ndarray) -> Quaternion:
-        """A Quaternion around an array we own (no copy, no checks)."""
+    def _wrap(cls, a: NDArray[np.float64]) -> Quaternion:
+        """Wrap an array we own in a Quaternion (no copy, no checks)."""
         q = cls.__new__(cls)
         a.flags.writeable = False
         q._a = a
         return q
 
     @classmethod
-    def from_array(cls, a: object) -> Quaternion:
+    def from_array(cls, a: ArrayLike) -> Quaternion:
         """Quaternions from an array of shape ``(..., 4)``, scalar first ``(s, x, y, z)``.
 
         Parameters
         ----------
         a : array_like, shape (..., 4)
             The components; copied, so later changes to `a` do not affect the quaternion.
+
+        Returns
+        -------
+        Quaternion
+            Of batch shape ``a.shape[:-1]``.
+
+        See Also
+        --------
+        Quaternion.array : The way back: the components as a read-only array.
 
         Notes
         -----
@@ -122,12 +142,20 @@ class Quaternion:
 
     @classmethod
     def identity(cls, shape: int | tuple[int, ...] = ()) -> Quaternion:
-        """The multiplicative unit ``(1, 0)``, or an array of them of the given batch shape.
+        """Multiplicative unit ``(1, 0)``, or an array of them of the given batch shape.
 
         Parameters
         ----------
         shape : int or tuple of int, default ()
             The batch shape; ``()`` gives a single quaternion.
+
+        Returns
+        -------
+        Quaternion
+
+        See Also
+        --------
+        Quaternion.random : Uniformly random rotations of a batch shape.
 
         Notes
         -----
@@ -147,8 +175,10 @@ class Quaternion:
         return cls._wrap(a)
 
     @classmethod
-    def random(cls, n: int | tuple[int, ...] | None = None, rng: object = None) -> Quaternion:
-        """Unit quaternions drawn uniformly from the rotation group SO(3).
+    def random(
+        cls, n: int | tuple[int, ...] | None = None, rng: int | np.random.Generator | None = None
+    ) -> Quaternion:
+        """Draw unit quaternions uniformly from the rotation group SO(3).
 
         Parameters
         ----------
@@ -161,6 +191,10 @@ class Quaternion:
         -------
         Quaternion
             With ``s >= 0``.
+
+        See Also
+        --------
+        Quaternion.identity : A batch of identity rotations.
 
         Notes
         -----
@@ -190,8 +224,8 @@ class Quaternion:
         return cls._wrap(a)
 
     @classmethod
-    def from_axis_angle(cls, axis: object, angle: object) -> Quaternion:
-        r"""The unit quaternion :math:`(\cos\frac\theta2, \sin\frac\theta2\,a)`.
+    def from_axis_angle(cls, axis: ArrayLike, angle: ArrayLike) -> Quaternion:
+        r"""Quaternion :math:`(\cos\frac\theta2, \sin\frac\theta2\,a)` of an axis and an angle.
 
         Parameters
         ----------
@@ -199,6 +233,16 @@ class Quaternion:
             Rotation axis; normalised here (a zero axis raises ValueError).
         angle : float or array_like, shape (...)
             Rotation angle :math:`\theta` in radians (right-hand rule).
+
+        Returns
+        -------
+        Quaternion
+            Unit quaternions of the broadcast batch shape of `axis` and `angle`.
+
+        See Also
+        --------
+        Quaternion.to_axis_angle : The way back, with θ in [0, 2π].
+        rotlib.axis_angle_to_matrix : The matrix of the same rotation.
 
         Notes
         -----
@@ -218,9 +262,11 @@ class Quaternion:
         return cls._wrap(kernels.from_axis_angle(a, th))
 
     @classmethod
-    def from_matrix(cls, R: object) -> Quaternion:
-        r"""The unit quaternion (with ``s >= 0``) of rotation matrices; for a matrix that is a
-        rotation only within the tolerance, the quaternion of the *nearest* rotation.
+    def from_matrix(cls, R: ArrayLike) -> Quaternion:
+        r"""Quaternion (unit, with ``s >= 0``) of rotation matrices.
+
+        For a matrix that is a rotation only within the tolerance, the quaternion of the
+        *nearest* rotation.
 
         Parameters
         ----------
@@ -228,10 +274,21 @@ class Quaternion:
             Rotation matrices: :math:`R^T R = I` within 1e-6 and :math:`\det R > 0` (see
             ``rotlib``'s conventions). Matrices printed to 7 decimals and float32 matrices pass.
 
+        Returns
+        -------
+        Quaternion
+            Unit quaternions with ``s >= 0``, of batch shape ``R.shape[:-2]``.
+
         Raises
         ------
         ValueError
             If `R` is not a rotation matrix (not orthogonal within 1e-6, or determinant -1).
+
+        See Also
+        --------
+        Quaternion.to_matrix : The way back.
+        rotlib.matrix_to_axis_angle : Axis and angle of a matrix (through this quaternion).
+        rotlib.is_rotation_matrix : The test a matrix must pass.
 
         Notes
         -----
@@ -263,8 +320,26 @@ class Quaternion:
         return cls._wrap(kernels.from_matrix(M, inexact))
 
     @classmethod
-    def from_euler(cls, angles: object, seq: str) -> Quaternion:
-        r"""The unit quaternion of Euler / Tait-Bryan angles; see :func:`rotlib.euler_to_matrix`.
+    def from_euler(cls, angles: ArrayLike, seq: str) -> Quaternion:
+        r"""Quaternion (unit) of Euler / Tait-Bryan angles; see :func:`rotlib.euler_to_matrix`.
+
+        Parameters
+        ----------
+        angles : array_like, shape (..., 3)
+            :math:`(\alpha, \beta, \gamma)` in radians, in the order the rotations are applied.
+        seq : str
+            One of the 24 sequences in :data:`rotlib.EULER_SEQUENCES` (upper case intrinsic,
+            lower case extrinsic).
+
+        Returns
+        -------
+        Quaternion
+            Of batch shape ``angles.shape[:-1]``.
+
+        See Also
+        --------
+        Quaternion.to_euler : The way back.
+        rotlib.euler_to_matrix : The matrix of the same rotation.
 
         Notes
         -----
@@ -290,7 +365,7 @@ class Quaternion:
     # --- parts and shape ----------------------------------------------------------------------
 
     @property
-    def array(self) -> np.ndarray:
+    def array(self) -> NDArray[np.float64]:
         """The components ``(..., 4)`` as ``(s, x, y, z)`` (read-only; copy it to modify).
 
         Examples
@@ -302,7 +377,7 @@ class Quaternion:
         return self._a
 
     @property
-    def s(self) -> np.ndarray:
+    def s(self) -> NDArray[np.float64]:
         """The scalar part s of q = (s, u), shape ``(...)``.
 
         Examples
@@ -314,7 +389,7 @@ class Quaternion:
         return self._a[..., 0]
 
     @property
-    def u(self) -> np.ndarray:
+    def u(self) -> NDArray[np.float64]:
         """The vector part u of q = (s, u), shape ``(..., 3)``.
 
         Examples
@@ -332,14 +407,16 @@ class Quaternion:
 
     @property
     def ndim(self) -> int:
+        """The number of batch axes; 0 for a single quaternion."""
         return self._a.ndim - 1
 
     def __len__(self) -> int:
+        """Length of the first batch axis (TypeError for a single quaternion)."""
         if not self.shape:
             raise TypeError("a single Quaternion has no len(); only a batch has")
         return self.shape[0]
 
-    def __getitem__(self, index: object) -> Quaternion:
+    def __getitem__(self, index: _Index) -> Quaternion:
         """Select rotations of a batch, as numpy indexes an array of the batch shape.
 
         The index applies to the batch axes only: ``q[2]``, ``q[1:3]``, ``q[mask]``,
@@ -368,14 +445,15 @@ class Quaternion:
             ) from None
         return Quaternion._wrap(self._a.reshape(-1, 4)[picked])
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Quaternion]:
+        """Iterate over the first batch axis (TypeError for a single quaternion)."""
         for i in range(len(self)):
             yield self[i]
 
     # --- algebra ------------------------------------------------------------------------------
 
-    def __mul__(self, other: object) -> Quaternion:
-        r"""The Hamilton product ``q * p``, or ``q * c`` for a real number (array) c.
+    def __mul__(self, other: Quaternion | ArrayLike) -> Quaternion:
+        r"""Hamilton product ``q * p``, or ``q * c`` for a real number (array) c.
 
         .. math:: (s, u)(t, v) = (st - u\cdot v,\; sv + tu + u\times v)
 
@@ -383,20 +461,22 @@ class Quaternion:
         broadcast. Notebook 05_quaternion_algebra derives it from
         :math:`i^2 = j^2 = k^2 = -1` and :math:`k = ij` (so :math:`ijk = -1`).
         """
-        p = _components_or_scalar(other)
-        if p is not None:
+        if isinstance(other, Quaternion):
+            p = other._a
             v.batch_shape(**{"left factor": self.shape, "right factor": p.shape[:-1]})
             return Quaternion._wrap(kernels.mul(self._a, p))
         c = self._scalar_operand(other, "*")
         v.batch_shape(quaternion=self.shape, factor=c.shape)
         return Quaternion._wrap(self._a * c[..., None])
 
-    def __rmul__(self, other: object) -> Quaternion:
+    def __rmul__(self, other: ArrayLike) -> Quaternion:
+        """``c * q`` for a real number (array) c: each component times c."""
         c = self._scalar_operand(other, "*")
         v.batch_shape(factor=c.shape, quaternion=self.shape)
         return Quaternion._wrap(c[..., None] * self._a)
 
-    def __truediv__(self, other: object) -> Quaternion:
+    def __truediv__(self, other: ArrayLike) -> Quaternion:
+        """``q / c`` for a real number (array) c; TypeError for ``q / p`` (say which side)."""
         if isinstance(other, Quaternion):
             raise TypeError(
                 "q / p is ambiguous for quaternions (q p^-1 or p^-1 q?); write q * p.inverse() "
@@ -408,19 +488,21 @@ class Quaternion:
             raise ValueError("division of a quaternion by zero")
         return Quaternion._wrap(self._a / c[..., None])
 
-    def __add__(self, other: object) -> Quaternion:
+    def __add__(self, other: Quaternion) -> Quaternion:
+        """Componentwise sum ``(s + t, u + v)``; batches broadcast."""
         if not isinstance(other, Quaternion):
             return NotImplemented
         v.batch_shape(**{"left term": self.shape, "right term": other.shape})
         return Quaternion._wrap(self._a + other._a)
 
-    def __sub__(self, other: object) -> Quaternion:
+    def __sub__(self, other: Quaternion) -> Quaternion:
+        """Componentwise difference ``(s - t, u - v)``; batches broadcast."""
         if not isinstance(other, Quaternion):
             return NotImplemented
         v.batch_shape(**{"left term": self.shape, "right term": other.shape})
         return Quaternion._wrap(self._a - other._a)
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other: object) -> NoReturn:
         """Not defined: floating-point quaternions are compared within a tolerance (TypeError).
 
         ``q == p`` would have to choose between exact equality (rarely true after arithmetic),
@@ -432,15 +514,17 @@ class Quaternion:
         )
 
     __ne__ = __eq__
-    __hash__ = None  # type: ignore[assignment]  (like numpy arrays: no ==, so no hash)
+    __hash__ = None  # type: ignore[assignment]  # like numpy arrays: no ==, so no hash
 
     def __neg__(self) -> Quaternion:
+        """``-q = (-s, -u)``: the same rotation as q (the double cover)."""
         return Quaternion._wrap(-self._a)
 
     def __pos__(self) -> Quaternion:
+        """``+q`` is q itself."""
         return self
 
-    def __pow__(self, t: object) -> Quaternion:
+    def __pow__(self, t: ArrayLike) -> Quaternion:
         r"""``q ** t = exp(t log q)``: for a unit q, the same axis and t times the angle.
 
         For :math:`q = |q|(\cos\alpha, \sin\alpha\,a)`,
@@ -451,6 +535,15 @@ class Quaternion:
         ----------
         t : float or array_like
             The exponent; an array broadcasts against the batch.
+
+        Returns
+        -------
+        Quaternion
+
+        See Also
+        --------
+        Quaternion.exp, Quaternion.log : The two steps of the power.
+        rotlib.slerp : The power of the relative rotation, the short way.
 
         Notes
         -----
@@ -472,7 +565,7 @@ class Quaternion:
             out = kernels.exp(c[..., None] * self._log_array("raise to a power"))
         return Quaternion._wrap(_finite(out, "q ** t"))
 
-    def _scalar_operand(self, other: object, op: str) -> np.ndarray:
+    def _scalar_operand(self, other: ArrayLike, op: str) -> NDArray[np.float64]:
         if isinstance(other, (str, bytes)) or other is None or isinstance(other, bool):
             raise TypeError(
                 f"unsupported operand for Quaternion {op}: {type(other).__name__}; expected a "
@@ -487,7 +580,15 @@ class Quaternion:
             ) from None
 
     def conj(self) -> Quaternion:
-        r"""The conjugate :math:`q^* = (s, -u)`.
+        r"""Conjugate :math:`q^* = (s, -u)`.
+
+        Returns
+        -------
+        Quaternion
+
+        See Also
+        --------
+        Quaternion.inverse : :math:`q^*/|q|^2`, the same as the conjugate for a unit q.
 
         Notes
         -----
@@ -503,8 +604,18 @@ class Quaternion:
         """
         return Quaternion._wrap(kernels.conj(self._a))
 
-    def norm(self) -> np.ndarray | float:
-        r"""The length :math:`|q| = \sqrt{s^2 + u\cdot u}`: a float, or an array for a batch.
+    def norm(self) -> NDArray[np.float64] | float:
+        r"""Length :math:`|q| = \sqrt{s^2 + u\cdot u}`: a float, or an array for a batch.
+
+        Returns
+        -------
+        float or ndarray, shape (...)
+            A plain ``float`` for a single quaternion.
+
+        See Also
+        --------
+        Quaternion.normalized : ``q / |q|``.
+        Quaternion.dot : The 4-D dot product, :math:`|q|^2 = q\cdot q`.
 
         Notes
         -----
@@ -521,8 +632,8 @@ class Quaternion:
         n = kernels.scaled_norm(self._a)  # m |q/m|, m = max |component|: squares stay finite
         return float(n) if n.ndim == 0 else n
 
-    def dot(self, other: Quaternion) -> np.ndarray | float:
-        r"""The 4-D dot product :math:`q\cdot p = st + u\cdot v`.
+    def dot(self, other: Quaternion) -> NDArray[np.float64] | float:
+        r"""4-D dot product :math:`q\cdot p = st + u\cdot v`.
 
         For unit quaternions it is :math:`\cos(\Omega/2)`, where Omega is the angle of the rotation
         taking one to the other (up to the sign of q ~ -q).
@@ -531,6 +642,16 @@ class Quaternion:
         ----------
         other : Quaternion
             Broadcasts against this batch.
+
+        Returns
+        -------
+        float or ndarray, shape (...)
+            A plain ``float`` for a single pair.
+
+        See Also
+        --------
+        Quaternion.angle_to : The rotation angle between two orientations.
+        rotlib.slerp : Interpolation along the arc of angle Ω.
 
         Notes
         -----
@@ -550,21 +671,23 @@ class Quaternion:
         d = kernels.dot(self._a, other._a)
         return float(d) if d.ndim == 0 else d
 
-    def _require_nonzero(self, what: str) -> np.ndarray:
+    def _require_nonzero(self, what: str) -> NDArray[np.float64]:
         """|q|^2, after checking that no q is the zero quaternion."""
         n2 = kernels.norm2(self._a)
         if not n2.all() and not kernels.max_abs(self._a).all():  # a true zero, not underflow
             raise _zero_quaternion(what)
         return n2
 
-    def _rescaled(self, what: str) -> np.ndarray:
+    def _rescaled(self, what: str) -> NDArray[np.float64]:
         """Each q divided by its largest |component|, so 1 <= |q|^2 <= 4 (no under/overflow)."""
         m = kernels.max_abs(self._a, keepdims=True)
         if not m.all():
             raise _zero_quaternion(what)
         return self._a / m
 
-    def _apply(self, kernel, what: str, *args) -> np.ndarray:
+    def _apply(
+        self, kernel: Callable[..., NDArray[np.float64]], what: str, *args: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
         """``kernel(q, *args)`` for a kernel that divides by |q|^2 and checks it as it goes.
 
         The kernel raises ZeroNormError on |q|^2 = 0 or on a norm whose square under- or
@@ -583,12 +706,20 @@ class Quaternion:
             raise _zero_quaternion(what) from None
 
     def inverse(self) -> Quaternion:
-        r"""The inverse :math:`q^{-1} = q^*/|q|^2` (equal to :math:`q^*` for a unit q).
+        r"""Inverse :math:`q^{-1} = q^*/|q|^2` (equal to :math:`q^*` for a unit q).
+
+        Returns
+        -------
+        Quaternion
 
         Raises
         ------
         ValueError
             For the zero quaternion.
+
+        See Also
+        --------
+        Quaternion.conj : The conjugate :math:`q^*`.
 
         Notes
         -----
@@ -608,7 +739,20 @@ class Quaternion:
         return Quaternion._wrap(kernels.conj(b) / (m * kernels.norm2(b)[..., None]))
 
     def normalized(self) -> Quaternion:
-        r"""``q / |q|``, the unit quaternion of the same rotation; ValueError for the zero one.
+        r"""Return ``q / |q|``, the unit quaternion of the same rotation.
+
+        Returns
+        -------
+        Quaternion
+
+        Raises
+        ------
+        ValueError
+            For the zero quaternion.
+
+        See Also
+        --------
+        Quaternion.norm : :math:`|q|`.
 
         Notes
         -----
@@ -624,15 +768,24 @@ class Quaternion:
         """
         return Quaternion._wrap(self._unit_array("normalise"))
 
-    def _unit_array(self, what: str) -> np.ndarray:
-        """q / |q| for any finite non-zero q (rescaled first: no under- or overflow)."""
+    def _unit_array(self, what: str) -> NDArray[np.float64]:
+        """Compute q / |q| for any finite non-zero q (rescaled first: no under- or overflow)."""
         b = self._rescaled(what)
         return kernels.unit(b)
 
     def exp(self) -> Quaternion:
-        r"""The quaternion exponential :math:`e^{(s,u)} = e^s(\cos|u|, \sin|u|\,u/|u|)`.
+        r"""Quaternion exponential :math:`e^{(s,u)} = e^s(\cos|u|, \sin|u|\,u/|u|)`.
 
         ``Quaternion(0, *(theta / 2 * a)).exp()`` is the rotation about unit a by theta.
+
+        Returns
+        -------
+        Quaternion
+
+        See Also
+        --------
+        Quaternion.log : The inverse, for vector parts of length < π.
+        Quaternion.__pow__ : ``q ** t = exp(t log q)``.
 
         Notes
         -----
@@ -649,19 +802,33 @@ class Quaternion:
             out = kernels.exp(self._a)
         return Quaternion._wrap(_finite(out, "exp(q)"))
 
-    def _log_array(self, what: str) -> np.ndarray:
-        """log q, computed on q / m (m its largest |component|) plus ln m: exact for any size."""
+    def _log_array(self, what: str) -> NDArray[np.float64]:
+        """Compute log q on q / m (m its largest |component|), plus ln m: exact for any size."""
         b = self._rescaled(what)
         out = kernels.log(b)
         out[..., 0] += np.log(kernels.max_abs(self._a))
         return out
 
     def log(self) -> Quaternion:
-        r"""The principal logarithm :math:`\log q = (\ln|q|, \alpha\,u/|u|)`.
+        r"""Principal logarithm :math:`\log q = (\ln|q|, \alpha\,u/|u|)`.
 
         Here :math:`\alpha = \operatorname{atan2}(|u|, s)`, the half angle of the rotation.
 
-        Inverse of :meth:`exp` for vector parts of length < pi. ValueError for the zero quaternion.
+        Inverse of :meth:`exp` for vector parts of length < pi.
+
+        Returns
+        -------
+        Quaternion
+
+        Raises
+        ------
+        ValueError
+            For the zero quaternion.
+
+        See Also
+        --------
+        Quaternion.exp : The inverse.
+        Quaternion.to_axis_angle : Axis and angle, the vector part of the log read off.
 
         Notes
         -----
@@ -678,7 +845,7 @@ class Quaternion:
 
     # --- rotations ----------------------------------------------------------------------------
 
-    def rotate(self, vec: object) -> np.ndarray:
+    def rotate(self, vec: ArrayLike) -> NDArray[np.float64]:
         r"""Rotate vectors: the vector part of :math:`q\,(0, v)\,q^{-1}` (or :math:`q(0,v)q^*`).
 
         Parameters
@@ -689,6 +856,11 @@ class Quaternion:
         Returns
         -------
         ndarray, shape (..., 3)
+
+        See Also
+        --------
+        Quaternion.to_matrix : The matrix of the same rotation, for many vectors at once.
+        rotlib.rodrigues : The same rotation from an axis and an angle.
 
         Notes
         -----
@@ -715,14 +887,19 @@ class Quaternion:
         # the kernel checks |q|^2 as it goes (no separate pass over the batch)
         return self._apply(kernels.rotate, "rotate", vv)
 
-    def to_matrix(self) -> np.ndarray:
-        r"""The rotation matrix :math:`R = I + 2s[u]_\times + 2[u]_\times^2` (for a unit q).
+    def to_matrix(self) -> NDArray[np.float64]:
+        r"""Rotation matrix :math:`R = I + 2s[u]_\times + 2[u]_\times^2` (for a unit q).
 
         A non-unit q gives the matrix of ``q.normalized()``; the zero quaternion raises ValueError.
 
         Returns
         -------
         ndarray, shape (..., 3, 3)
+
+        See Also
+        --------
+        Quaternion.from_matrix : The way back.
+        Quaternion.rotate : Rotate vectors without forming the matrix.
 
         Notes
         -----
@@ -738,8 +915,8 @@ class Quaternion:
         # the kernel checks |q|^2 as it goes (no separate pass over the batch)
         return self._apply(kernels.to_matrix, "make a rotation matrix")
 
-    def to_axis_angle(self) -> tuple[np.ndarray, np.ndarray]:
-        r"""Unit axis and angle with :math:`q/|q| = (\cos\frac\theta2, \sin\frac\theta2\,a)`.
+    def to_axis_angle(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        r"""Axis and angle of the rotation: :math:`q/|q| = (\cos\frac\theta2, \sin\frac\theta2\,a)`.
 
         Returns
         -------
@@ -751,6 +928,11 @@ class Quaternion:
             gives (-a, 2π - θ) (the double cover); θ > π exactly when s < 0.
             ``rotlib.matrix_to_axis_angle`` returns θ in [0, π] instead: a matrix has no sign
             to keep.
+
+        See Also
+        --------
+        Quaternion.from_axis_angle : The way back.
+        rotlib.matrix_to_axis_angle : The same for a matrix, with θ in [0, π].
 
         Notes
         -----
@@ -769,8 +951,24 @@ class Quaternion:
         self._require_nonzero("find an axis and angle")
         return kernels.to_axis_angle(self._a)
 
-    def to_euler(self, seq: str) -> np.ndarray:
+    def to_euler(self, seq: str) -> NDArray[np.float64]:
         """Euler / Tait-Bryan angles of this rotation; see :func:`rotlib.matrix_to_euler`.
+
+        Parameters
+        ----------
+        seq : str
+            One of :data:`rotlib.EULER_SEQUENCES` (upper case intrinsic, lower case extrinsic).
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+            The angles, in the ranges and with the gimbal-lock rule of
+            :func:`rotlib.matrix_to_euler`.
+
+        See Also
+        --------
+        Quaternion.from_euler : The way back.
+        rotlib.matrix_to_euler : The same from a matrix.
 
         Notes
         -----
@@ -788,16 +986,31 @@ class Quaternion:
         self._require_nonzero("find Euler angles")
         return _matrix_to_euler_array(self._apply(kernels.to_matrix, "find Euler angles"), seq)
 
-    def angle_to(self, other: Quaternion) -> np.ndarray | float:
-        r"""The angle (in [0, pi]) of the rotation taking `other` to `self`: a rotation distance.
+    def angle_to(self, other: Quaternion) -> NDArray[np.float64] | float:
+        r"""Angle (in [0, pi]) of the rotation taking `other` to `self`: a rotation distance.
 
         For unit q, p at the angle φ on the sphere :math:`S^3` (:math:`\cos\varphi = q\cdot p`) the
         rotation :math:`q p^*` turns by 2φ; choosing the sign of p nearest q (q and -q are the same
-        rotation) makes it the short way, so ``q.angle_to(-q) == 0``. With
-        :math:`|q - p| = 2\sin\frac\varphi2` and :math:`|q + p| = 2\cos\frac\varphi2`:
+        rotation) makes it the short way, so ``q.angle_to(-q) == 0``.
+
+        Parameters
+        ----------
+        other : Quaternion
+            Broadcasts against this batch.
+
+        Returns
+        -------
+        float or ndarray, shape (...)
+            A plain ``float`` for a single pair.
+
+        See Also
+        --------
+        Quaternion.dot : The 4-D dot product, :math:`\cos\varphi` for unit quaternions.
 
         Notes
         -----
+        With :math:`|q - p| = 2\sin\frac\varphi2` and :math:`|q + p| = 2\cos\frac\varphi2`:
+
         .. math:: \angle(q, p) = 4\operatorname{atan2}\big(\min(|q - p|, |q + p|),
                   \max(|q - p|, |q + p|)\big) \in [0, \pi]
 
@@ -817,6 +1030,7 @@ class Quaternion:
     # --- display ------------------------------------------------------------------------------
 
     def __repr__(self) -> str:
+        """``Quaternion(s=..., u=(...))``, or ``Quaternion.from_array(...)`` for a batch."""
         if self.shape == ():
             s, x, y, z = (_fmt(c) for c in self._a)
             return f"Quaternion(s={s}, u=({x}, {y}, {z}))"
@@ -827,19 +1041,20 @@ class Quaternion:
         return f"Quaternion.from_array({body})"
 
     def __str__(self) -> str:
+        """``s + xi + yj + zk`` for a single quaternion, the repr for a batch."""
         if self.shape == ():
             s, x, y, z = self._a
             return f"{_fmt(s)} {_signed(x)}i {_signed(y)}j {_signed(z)}k"
         return repr(self)
 
-    def _repr_latex_(self) -> str:
+    def _repr_latex_(self) -> str | None:
         if self.shape != ():
-            return None  # type: ignore[return-value]
+            return None
         s, x, y, z = self._a
         return f"$q = {_fmt(s)} {_signed(x)}\\,i {_signed(y)}\\,j {_signed(z)}\\,k$"
 
 
-def _finite(out: np.ndarray, what: str) -> np.ndarray:
+def _finite(out: NDArray[np.float64], what: str) -> NDArray[np.float64]:
     """`out` if every entry is finite; else the ValueError of a result beyond float64's range."""
     if not np.isfinite(out).all():
         raise ValueError(

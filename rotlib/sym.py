@@ -20,7 +20,13 @@ Matrix([
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Sequence
+from typing import TypeAlias
+
+import numpy as np
 import sympy as sp
+from numpy.typing import ArrayLike, NDArray
+from sympy.printing.printer import Printer
 
 from ._conventions import AXES, SKEW_ENTRIES, elementary_rotation_entries, parse_sequence
 
@@ -43,8 +49,17 @@ __all__ = [
     "vector",
 ]
 
+_Scalar: TypeAlias = sp.Expr | float
+"""A SymPy expression or a plain number (an int is accepted as a float)."""
 
-def _col(v) -> sp.Matrix:
+_Vector: TypeAlias = sp.MatrixBase | Sequence[_Scalar]
+"""A 3-vector: a SymPy Matrix of shape (3, 1) or (1, 3), or a list or tuple of three."""
+
+_Expression: TypeAlias = sp.Expr | sp.MatrixBase
+"""A SymPy expression or a matrix of them."""
+
+
+def _col(v: _Vector) -> sp.Matrix:
     m = sp.Matrix(v)
     if m.shape != (3, 1):
         m = m.reshape(3, 1) if len(m) == 3 else m
@@ -54,7 +69,7 @@ def _col(v) -> sp.Matrix:
 
 
 def vector(name: str, real: bool = True) -> sp.Matrix:
-    """A column of three symbols ``name_x, name_y, name_z``.
+    """Make a column of three symbols ``name_x, name_y, name_z``.
 
     Examples
     --------
@@ -65,17 +80,17 @@ def vector(name: str, real: bool = True) -> sp.Matrix:
     return sp.Matrix(sp.symbols(f"{name}_x {name}_y {name}_z", real=real))
 
 
-def dot(u, v) -> sp.Expr:
-    """The dot product of two 3-vectors."""
+def dot(u: _Vector, v: _Vector) -> sp.Expr:
+    """Dot product of two 3-vectors."""
     return (_col(u).T * _col(v))[0, 0]
 
 
-def cross(u, v) -> sp.Matrix:
-    """The cross product of two 3-vectors, as a column."""
+def cross(u: _Vector, v: _Vector) -> sp.Matrix:
+    """Cross product of two 3-vectors, as a column."""
     return _col(u).cross(_col(v))
 
 
-def rot_axis(axis: int, angle) -> sp.Matrix:
+def rot_axis(axis: int, angle: _Scalar) -> sp.Matrix:
     """Rotation by `angle` about the coordinate axis with index `axis` (0 = x, 1 = y, 2 = z)."""
     if axis not in (0, 1, 2):
         raise ValueError(f"axis must be 0 (x), 1 (y) or 2 (z), got {axis!r}")
@@ -86,7 +101,7 @@ def rot_axis(axis: int, angle) -> sp.Matrix:
     return R
 
 
-def rot_x(angle) -> sp.Matrix:
+def rot_x(angle: _Scalar) -> sp.Matrix:
     r"""Symbolic rotation about x: the same matrix as :func:`rotlib.rot_x`.
 
     Examples
@@ -102,18 +117,18 @@ def rot_x(angle) -> sp.Matrix:
     return rot_axis(0, angle)
 
 
-def rot_y(angle) -> sp.Matrix:
+def rot_y(angle: _Scalar) -> sp.Matrix:
     """Symbolic rotation about y: the same matrix as :func:`rotlib.rot_y`."""
     return rot_axis(1, angle)
 
 
-def rot_z(angle) -> sp.Matrix:
+def rot_z(angle: _Scalar) -> sp.Matrix:
     """Symbolic rotation about z: the same matrix as :func:`rotlib.rot_z`."""
     return rot_axis(2, angle)
 
 
-def skew(v) -> sp.Matrix:
-    r"""The cross-product matrix :math:`[v]_\times` with ``skew(v) * w == v.cross(w)``.
+def skew(v: _Vector) -> sp.Matrix:
+    r"""Cross-product matrix :math:`[v]_\times` with ``skew(v) * w == v.cross(w)``.
 
     Examples
     --------
@@ -132,23 +147,35 @@ def skew(v) -> sp.Matrix:
     return K
 
 
-def rodrigues(v, axis, angle) -> sp.Matrix:
+def rodrigues(v: _Vector, axis: _Vector, angle: _Scalar) -> sp.Matrix:
     r"""Rodrigues' formula: v rotated about `axis` by `angle`.
 
     .. math:: v' = \cos\theta\,v + (1-\cos\theta)(a\cdot v)\,a + \sin\theta\,a\times v
 
     `axis` is used as given: pass a unit axis (symbolic normalisation would bury the formula
     under square roots).
+
+    See Also
+    --------
+    axis_angle_to_matrix : The matrix of the same rotation.
+    rotlib.rodrigues : The numeric twin.
     """
     v, a = _col(v), _col(axis)
     c, s = sp.cos(angle), sp.sin(angle)
     return c * v + (1 - c) * dot(a, v) * a + s * a.cross(v)
 
 
-def axis_angle_to_matrix(axis, angle) -> sp.Matrix:
-    r"""The matrix :math:`R(\theta, a) = I + \sin\theta\,[a]_\times + (1-\cos\theta)[a]_\times^2`.
+def axis_angle_to_matrix(axis: _Vector, angle: _Scalar) -> sp.Matrix:
+    r"""Rotation matrix :math:`R(\theta, a)` of an axis and an angle.
+
+    .. math:: R(\theta, a) = I + \sin\theta\,[a]_\times + (1-\cos\theta)[a]_\times^2
 
     `axis` is used as given (a unit axis is assumed, as in the lecture).
+
+    See Also
+    --------
+    rodrigues : The same rotation applied to a vector.
+    rotlib.axis_angle_to_matrix : The numeric twin.
 
     Examples
     --------
@@ -162,12 +189,16 @@ def axis_angle_to_matrix(axis, angle) -> sp.Matrix:
     return sp.eye(3) + sp.sin(angle) * K + (1 - sp.cos(angle)) * K * K
 
 
-def euler_to_matrix(angles, seq: str) -> sp.Matrix:
-    r"""The product of three elementary rotations, in the order the sequence string says.
+def euler_to_matrix(angles: Iterable[_Scalar], seq: str) -> sp.Matrix:
+    r"""Multiply three elementary rotations, in the order the sequence string says.
 
     The same rule as :func:`rotlib.euler_to_matrix`, from the same table: intrinsic
     ``'ZXZ'`` gives :math:`R_z(\alpha) R_x(\beta) R_z(\gamma)`, extrinsic ``'zxz'`` gives
     :math:`R_z(\gamma) R_x(\beta) R_z(\alpha)`.
+
+    See Also
+    --------
+    rotlib.euler_to_matrix : The numeric twin.
 
     Examples
     --------
@@ -208,41 +239,42 @@ class Quaternion:
 
     __slots__ = ("s", "u")
 
-    def __init__(self, s, x=0, y=0, z=0) -> None:
+    def __init__(self, s: _Scalar, x: _Scalar = 0, y: _Scalar = 0, z: _Scalar = 0) -> None:
         self.s = sp.sympify(s)
         self.u = sp.Matrix([sp.sympify(x), sp.sympify(y), sp.sympify(z)])
 
     @classmethod
-    def from_parts(cls, s, u) -> Quaternion:
+    def from_parts(cls, s: _Scalar, u: _Vector) -> Quaternion:
         """From a scalar part and a 3-vector part (the lecture's pair (s, u))."""
         x, y, z = _col(u)
         return cls(s, x, y, z)
 
     @classmethod
     def symbols(cls, name: str = "q", real: bool = True) -> Quaternion:
-        """A quaternion of four fresh symbols ``name_s, name_x, name_y, name_z``."""
+        """Make a quaternion of four fresh symbols ``name_s, name_x, name_y, name_z``."""
         return cls(*sp.symbols(f"{name}_s {name}_x {name}_y {name}_z", real=real))
 
     @classmethod
-    def pure(cls, v) -> Quaternion:
-        """The pure quaternion (0, v) of a 3-vector."""
+    def pure(cls, v: _Vector) -> Quaternion:
+        """Pure quaternion (0, v) of a 3-vector."""
         return cls.from_parts(0, v)
 
     @classmethod
-    def from_axis_angle(cls, axis, angle) -> Quaternion:
+    def from_axis_angle(cls, axis: _Vector, angle: _Scalar) -> Quaternion:
         r""":math:`(\cos\frac\theta2, \sin\frac\theta2\,a)`; `axis` is used as given (unit)."""
         return cls.from_parts(sp.cos(angle / 2), sp.sin(angle / 2) * _col(axis))
 
     @property
-    def components(self) -> tuple:
+    def components(self) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
         """``(s, x, y, z)``."""
         return (self.s, *self.u)
 
     def as_matrix(self) -> sp.Matrix:
-        """The column ``(s, x, y, z)``."""
+        """Return the column ``(s, x, y, z)``."""
         return sp.Matrix(self.components)
 
-    def __mul__(self, other) -> Quaternion:
+    def __mul__(self, other: Quaternion | _Scalar) -> Quaternion:
+        """Hamilton product ``q * p``, or ``q * c`` for a scalar c."""
         if isinstance(other, Quaternion):
             # (s, u)(t, v) = (s t - u.v, s v + t u + u x v)
             s, u, t, v = self.s, self.u, other.s, other.u
@@ -250,17 +282,21 @@ class Quaternion:
         c = sp.sympify(other)
         return Quaternion.from_parts(c * self.s, c * self.u)
 
-    def __rmul__(self, other) -> Quaternion:
+    def __rmul__(self, other: _Scalar) -> Quaternion:
+        """``c * q`` for a scalar c."""
         c = sp.sympify(other)
         return Quaternion.from_parts(c * self.s, c * self.u)
 
     def __add__(self, other: Quaternion) -> Quaternion:
+        """Componentwise sum."""
         return Quaternion.from_parts(self.s + other.s, self.u + other.u)
 
     def __sub__(self, other: Quaternion) -> Quaternion:
+        """Componentwise difference."""
         return Quaternion.from_parts(self.s - other.s, self.u - other.u)
 
     def __neg__(self) -> Quaternion:
+        """``-q = (-s, -u)``."""
         return Quaternion.from_parts(-self.s, -self.u)
 
     def __eq__(self, other: object) -> bool:
@@ -294,8 +330,8 @@ class Quaternion:
         n2 = self.norm2()
         return Quaternion.from_parts(self.s / n2, -self.u / n2)
 
-    def rotate(self, v, unit: bool = True) -> sp.Matrix:
-        r"""The vector part of :math:`q\,(0, v)\,q^*` (``unit=True``) or :math:`q\,(0,v)\,q^{-1}`.
+    def rotate(self, v: _Vector, unit: bool = True) -> sp.Matrix:
+        r"""Rotate v: the vector part of :math:`q\,(0, v)\,q^*` or :math:`q\,(0,v)\,q^{-1}`.
 
         With ``unit=True`` the conjugate is used, as the lecture does for :math:`|q| = 1`; the
         result then is :math:`(s^2 - u\cdot u)v + 2(u\cdot v)u + 2s\,u\times v` once expanded.
@@ -304,7 +340,7 @@ class Quaternion:
         return (self * Quaternion.pure(v) * other).u
 
     def to_matrix(self, unit: bool = True) -> sp.Matrix:
-        r"""The rotation matrix :math:`I + 2s[u]_\times + 2[u]_\times^2` (``unit=True``: |q| = 1).
+        r"""Rotation matrix :math:`I + 2s[u]_\times + 2[u]_\times^2` (``unit=True``: |q| = 1).
 
         With ``unit=False`` the general :math:`I + \frac{2}{|q|^2}(s[u]_\times + [u]_\times^2)`.
         """
@@ -312,19 +348,20 @@ class Quaternion:
         k = 2 if unit else 2 / self.norm2()
         return sp.eye(3) + k * (self.s * K + K * K)
 
-    def applyfunc(self, f) -> Quaternion:
+    def applyfunc(self, f: Callable[[sp.Expr], sp.Expr]) -> Quaternion:
         """Apply `f` to each component (e.g. ``sympy.simplify``)."""
         return Quaternion(*(f(c) for c in self.components))
 
     def __repr__(self) -> str:
+        """``Quaternion(s, x, y, z)``."""
         return "Quaternion({}, {}, {}, {})".format(*self.components)
 
-    def _sympystr(self, printer) -> str:
+    def _sympystr(self, printer: Printer) -> str:
         # SymPy's text printer would take this for sympy.algebras.Quaternion (same class name)
         # and look for its .args; print it the way repr does, components through the printer
         return "Quaternion({})".format(", ".join(printer._print(c) for c in self.components))
 
-    def _latex(self, printer) -> str:
+    def _latex(self, printer: Printer) -> str:
         vector = zip(self.u, "ijk", strict=True)
         parts = [printer._print(self.s)]
         parts += [f"\\left({printer._print(c)}\\right) {unit}" for c, unit in vector]
@@ -337,12 +374,16 @@ class Quaternion:
 # --- helpers for the notebooks' derivations --------------------------------------------------
 
 
-def trig_zero(expr, angles) -> bool:
+def trig_zero(expr: _Expression, angles: Iterable[sp.Symbol]) -> bool:
     r"""Whether `expr` (an expression or a matrix) is identically 0 in the given angles.
 
-    Each :math:`\cos	heta`, :math:`\sin	heta` is replaced by a symbol :math:`c, s` and the
+    Each :math:`\cos\theta`, :math:`\sin\theta` is replaced by a symbol :math:`c, s` and the
     polynomial is reduced modulo :math:`c^2 + s^2 - 1` (``sympy.reduced``): an exact test that
     stays fast where ``simplify`` on a whole rotation matrix takes seconds.
+
+    See Also
+    --------
+    remainder : The same reduction modulo any polynomial relations (a unit norm, a unit axis).
 
     Examples
     --------
@@ -368,8 +409,10 @@ def trig_zero(expr, angles) -> bool:
     return True
 
 
-def remainder(expr, relations, gens):
-    r"""The remainder of `expr` (an expression or a matrix) modulo polynomial `relations`.
+def remainder(
+    expr: _Expression, relations: Iterable[sp.Expr], gens: Iterable[sp.Symbol]
+) -> _Expression:
+    r"""Remainder of `expr` (an expression or a matrix) modulo polynomial `relations`.
 
     The relations are reduced to a Gröbner basis in the variables `gens` (lexicographic order,
     first variable eliminated first), so the remainder is 0 **exactly when** `expr` vanishes
@@ -385,6 +428,15 @@ def remainder(expr, relations, gens):
     gens : sequence of sympy symbols
         The polynomial variables, the one to eliminate first first. Everything else in `expr`
         (other symbols, ``sin(theta)``, rational numbers) is a coefficient.
+
+    Returns
+    -------
+    sympy expression or Matrix
+        The remainder, of the same kind as `expr`.
+
+    See Also
+    --------
+    trig_zero : The test modulo :math:`\cos^2\theta + \sin^2\theta = 1`.
 
     Examples
     --------
@@ -404,19 +456,21 @@ def remainder(expr, relations, gens):
     rels = [sp.expand(r) for r in relations]
     basis = list(sp.groebner(rels, *gens, order="lex").exprs)
 
-    def one(e):
+    def one(e: _Scalar) -> sp.Expr:
         # sympy.reduced finds a domain for the coefficients itself (rationals, sin(...), ...)
         return sp.reduced(sp.expand(sp.sympify(e)), basis, *gens, order="lex")[1]
 
     return expr.applyfunc(one) if isinstance(expr, sp.MatrixBase) else one(expr)
 
 
-def lambdify_matrix(M, symbols):
-    """A numpy function of `symbols` returning ``(..., rows, cols)`` arrays for array arguments.
+def lambdify_matrix(
+    M: sp.MatrixBase, symbols: Iterable[sp.Symbol]
+) -> Callable[..., NDArray[np.float64]]:
+    """Make a numpy function of `symbols` returning ``(..., rows, cols)`` arrays.
 
-    ``sympy.lambdify`` of a matrix with constant entries (a 0 or a 1) returns those as scalars;
-    here every entry is broadcast to the arguments' shape, so a batch of 10^4 angles gives a
-    ``(10^4, 3, 3)`` array that compares directly with rotlib's output.
+    For array arguments, ``sympy.lambdify`` of a matrix with constant entries (a 0 or a 1)
+    returns those as scalars; here every entry is broadcast to the arguments' shape, so a batch
+    of 10^4 angles gives a ``(10^4, 3, 3)`` array that compares directly with rotlib's output.
 
     Examples
     --------
@@ -428,11 +482,9 @@ def lambdify_matrix(M, symbols):
     >>> f(angles).shape, bool(np.allclose(f(angles), rl.rot_x(angles)))
     ((5, 3, 3), True)
     """
-    import numpy as np
-
     f = sp.lambdify(list(symbols), sp.Matrix(M).tolist(), "numpy")
 
-    def batch(*args):
+    def batch(*args: ArrayLike) -> NDArray[np.float64]:
         shape = np.broadcast(*args).shape if args else ()
         rows = f(*args)
         return np.stack(
@@ -446,7 +498,7 @@ def lambdify_matrix(M, symbols):
     return batch
 
 
-def show(lhs: str, rhs) -> None:
+def show(lhs: str, rhs: sp.Basic) -> None:
     """Display ``lhs = rhs`` in a notebook: `lhs` is LaTeX, `rhs` a SymPy object, typeset.
 
     Outside IPython it prints the plain-text form.

@@ -1,4 +1,4 @@
-r"""One-line numeric checks for the notebooks: does an identity hold, does a slide's formula fail?
+r"""One-line numeric checks for the notebooks: that an identity holds, that a formula fails.
 
 A derivation in a notebook ends with a SymPy ``assert``; the numeric check that follows is one
 call here. It computes the largest error between the two sides on the (seeded) data it is given,
@@ -30,11 +30,14 @@ import math
 from numbers import Real
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .quaternion import Quaternion
 
 __all__ = ["fails", "holds", "largest_error"]
 
 
-def _as_array(x: object, name: str) -> np.ndarray:
+def _as_array(x: ArrayLike | Quaternion, name: str) -> NDArray[np.float64]:
     arr = getattr(x, "array", x)  # a rotlib.Quaternion compares by its (..., 4) components
     if isinstance(arr, (str, bytes)) or arr is None:
         raise TypeError(f"{name} must be numbers (an array or a rotlib.Quaternion), got {arr!r}")
@@ -47,7 +50,7 @@ def _as_array(x: object, name: str) -> np.ndarray:
     return a
 
 
-def _positive(x: object, name: str) -> float:
+def _positive(x: float, name: str) -> float:
     if isinstance(x, bool) or not isinstance(x, Real):
         raise TypeError(f"{name} must be a positive number, got {type(x).__name__} {x!r}")
     if not (math.isfinite(x) and x > 0):
@@ -55,8 +58,10 @@ def _positive(x: object, name: str) -> float:
     return float(x)
 
 
-def largest_error(actual: object, expected: object, up_to_sign: bool = False) -> float:
-    """The largest absolute difference between `actual` and `expected` (broadcast).
+def largest_error(
+    actual: ArrayLike | Quaternion, expected: ArrayLike | Quaternion, up_to_sign: bool = False
+) -> float:
+    """Largest absolute difference between `actual` and `expected` (broadcast).
 
     Parameters
     ----------
@@ -75,6 +80,10 @@ def largest_error(actual: object, expected: object, up_to_sign: bool = False) ->
     ------
     ValueError
         If the shapes do not broadcast, naming both.
+
+    See Also
+    --------
+    holds, fails : The checks built on it.
 
     Examples
     --------
@@ -133,8 +142,8 @@ def _on(over: str | None) -> str:
 
 def holds(
     claim: str,
-    actual: object,
-    expected: object,
+    actual: ArrayLike | Quaternion,
+    expected: ArrayLike | Quaternion,
     tol: float,
     *,
     over: str | None = None,
@@ -161,6 +170,11 @@ def holds(
     AssertionError
         If the largest error exceeds `tol` or is NaN: the identity does not hold.
 
+    See Also
+    --------
+    fails : The opposite check, for an erratum's counterexample.
+    largest_error : The number both compare.
+
     Examples
     --------
     >>> import numpy as np
@@ -182,8 +196,8 @@ def holds(
 
 def fails(
     claim: str,
-    actual: object,
-    expected: object,
+    actual: ArrayLike | Quaternion,
+    expected: ArrayLike | Quaternion,
     by: float,
     *,
     over: str | None = None,
@@ -199,6 +213,7 @@ def fails(
     claim : str
         The false statement, as the slide has it.
     actual, expected : array_like or rotlib.Quaternion
+        The two sides, evaluated on the same data.
     by : float
         The smallest largest-difference that counts as "false" (say 0.1 for O(1) quantities).
     over : str, optional
@@ -211,6 +226,10 @@ def fails(
     AssertionError
         If the two sides agree to within `by` everywhere (the statement might be true) or if an
         error is NaN.
+
+    See Also
+    --------
+    holds : The check that an identity holds.
 
     Examples
     --------

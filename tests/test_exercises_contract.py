@@ -164,6 +164,50 @@ def test_anything_a_student_types_gives_one_cross_line(name):
     assert not broken, broken
 
 
+N = float("nan")
+Z = np.zeros((3, 3))
+Z[2, 1] = N  # a matrix of the right shape, one entry (not the first) NaN
+
+# name: an answer of the right shape with one NaN entry, not the first (the checkers that want
+# words, letters or truth values have none)
+NAN_INSIDE = {
+    "check_x_to_y_y_to_z": Z,
+    "check_ry_quarter_turn_of_z": [1, 0, N],
+    "check_world_x_then_world_z": Z,
+    "check_euler_matrix": Z,
+    "check_euler_angles": [0.1, N, 0.2],
+    "check_gimbal_lock_betas": [0.0, N],
+    "check_yaw_pitch_roll": [0.3, 0.2, N],
+    "check_yaw_pitch_roll_matrix": sp.Matrix(3, 3, [0] * 7 + [sp.nan, 1]),
+    "check_lock_combination": sp.Symbol("alpha") + sp.nan * sp.Symbol("gamma"),
+    "check_rodrigues_by_hand": [1, 0, N],
+    "check_cross_product_matrix": Z,
+    "check_axis_angle_of_matrix": ([1, 1, N], 2.0),
+    "check_slerp_vectors": [1, N, 0],
+    "check_composed_axis_prediction": [1, 1, N],
+    "check_product_by_hand": [4, 4, N, 4],
+    "check_inverse_by_hand": [0.04, -0.08, 0.08, N],
+    "check_commutator_direction": [0, 0, N],
+    "check_quaternion_turns_x": [0, N, 0],
+    "check_composed_quaternion": [0.5, 0.5, N, -0.5],
+    "check_quaternion_from_axis_angle": [0.5, 0.5, 0.5, N],
+    "check_slerp_halfway": [1, 0, 0, N],
+    "check_q_dot_at_start": [0, 0, N, 0],
+    "check_spin_prediction": [0, N, 1],
+    "check_hinge_trig_calls": (2, N),
+    "check_value": [1.0, 2.0, N],
+    "check_matrix": np.diag([1.0, 1.0, N]),
+    "check_expression": x * sp.nan,
+}
+
+
+@pytest.mark.parametrize("name", sorted(NAN_INSIDE))
+def test_one_nan_entry_in_an_answer_of_the_right_shape(name):
+    res = answer(name, NAN_INSIDE[name])
+    assert_one_cross_line(res)
+    assert any(w in res.message for w in ("NaN", "nan", "finite")), res.message
+
+
 def test_the_issue_case_of_notebook_05():
     """The issue: "4,4,-6,4" gave a TypeError traceback in notebook 05."""
     res = ex.check_product_by_hand("4,4,-6,4", q=[1, 2, -1, 0], p=[3, 0, 1, 2])

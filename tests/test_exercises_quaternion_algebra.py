@@ -62,7 +62,8 @@ def test_product_names_the_wrong_component():
 
 def test_product_shapes_nan_and_types():
     assert "four components" in ex.check_product_by_hand([4, -6, 4], Q, P).message
-    assert "shape" in ex.check_product_by_hand(np.eye(4), Q, P).message
+    # a wrong shape is read by the shared parser: "give four numbers ...; you gave a 4x4 array."
+    assert ex.check_product_by_hand(np.eye(4), Q, P).message.endswith("you gave a 4x4 array.")
     assert "NaN" in ex.check_product_by_hand([np.nan, 0, 0, 0], Q, P).message
     for bad, gave in (
         ("4 + 4i - 6j + 4k", "the string '4 + 4i - 6j + 4k'"),

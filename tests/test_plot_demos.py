@@ -21,7 +21,7 @@ from matplotlib.figure import Figure
 
 import rotlib as rl
 import rotlib.plot as rp
-from rotlib.plot import demos
+from rotlib.plot import _explorer, derivative, euler, interpolation
 
 INTRINSIC = tuple(s for s in rl.EULER_SEQUENCES if s.isupper())
 ANGLES = np.radians([50.0, 40.0, 35.0])
@@ -69,10 +69,24 @@ def _ring_normal(line) -> np.ndarray:
     return np.linalg.svd(pts - pts.mean(0))[2][-1]
 
 
+def _home(name: str):
+    """The module a demonstration lives in: its notebook's (the machinery in _explorer)."""
+    if name == "Explorer":
+        return _explorer
+    if "slerp" in name:
+        return interpolation  # 07
+    if "integrator" in name:
+        return derivative  # 08
+    return euler  # 02, 03
+
+
 def test_exported_without_clashes():
-    assert tuple(demos.__all__) == PUBLIC
     for name in PUBLIC:
-        assert name in rp.__all__ and getattr(rp, name) is getattr(demos, name)
+        home = _home(name)
+        assert name in home.__all__, f"{name} is not in {home.__name__}.__all__"
+        assert getattr(home, name).__module__ == home.__name__, f"{name} is only imported there"
+        assert name in rp.__all__ and getattr(rp, name) is getattr(home, name)
+    assert _explorer.__all__ == ["Explorer"], "_explorer holds the machinery, no demonstration"
     assert len(rp.__all__) == len(set(rp.__all__)), "two rotlib.plot modules export one name"
 
 
@@ -205,7 +219,7 @@ def test_explorer_refuses_a_missing_alt(bad, error):
     import ipywidgets as widgets
 
     with pytest.raises(error, match="explorer's alt"):
-        demos.Explorer(
+        rp.Explorer(
             "x",
             {"t": widgets.FloatSlider(description="t")},
             lambda t: {},
@@ -279,7 +293,7 @@ def test_stepper_frame_strip():
 
 
 def test_slerp_state_matches_rotlib():
-    q0, q1 = demos._default_pair()
+    q0, q1 = interpolation._default_pair()
     for t in (0.0, 0.3, 0.75, 1.0):
         s = rp.slerp_explorer_state(q0, q1, t)
         m = s["matrices"]
@@ -304,7 +318,7 @@ def test_slerp_explorer_update_puts_the_markers_at_t():
     demo = rp.slerp_explorer()
     c = demo.controls["t"]
     assert (c.min, c.max, c.step) == (0.0, 1.0, 0.01)
-    q0, q1 = demos._default_pair()
+    q0, q1 = interpolation._default_pair()
     for t in (0.0, 0.42, 1.0):
         drawn = demo.update(t=t)
         tips = _tip_matrix(drawn["tips"]["slerp"]) / 0.8  # the frames are drawn at scale 0.8
@@ -313,7 +327,7 @@ def test_slerp_explorer_update_puts_the_markers_at_t():
             x, y = marker.get_data()
             assert np.isclose(x[0], t) and np.isclose(y[0], drawn["state"]["marker_speed"][name])
         assert np.allclose(drawn["t_line"].get_xdata(), t)
-    assert sorted(drawn["markers"]) == sorted(demos.SLERP_EXPLORER_SCHEMES)
+    assert sorted(drawn["markers"]) == sorted(interpolation.SLERP_EXPLORER_SCHEMES)
 
 
 def test_slerp_lerp_without_the_flip_goes_the_long_way():
@@ -329,7 +343,7 @@ def test_slerp_lerp_without_the_flip_goes_the_long_way():
 
 
 def test_integrator_state_orders_the_methods():
-    for n in demos.INTEGRATOR_STEPS[::3]:
+    for n in derivative.INTEGRATOR_STEPS[::3]:
         s = rp.integrator_explorer_state(n)
         big = s["largest"]
         assert big["RK4"] < big["Euler"] and big["RK4"] < big["exp"]
@@ -345,7 +359,7 @@ def test_integrator_state_orders_the_methods():
 def test_integrator_explorer_update_draws_the_errors():
     demo = rp.integrator_explorer()
     c = demo.controls["h"]
-    assert [v for _, v in c.options] == [2.0 / n for n in demos.INTEGRATOR_STEPS]
+    assert [v for _, v in c.options] == [2.0 / n for n in derivative.INTEGRATOR_STEPS]
     assert c.value == 0.125
     coarse, fine = demo.update(h=0.5), None
     assert coarse["state"]["n_steps"] == 4
@@ -411,7 +425,7 @@ def test_animation_is_accessible(animations, name):
     assert f'alt="{alt.group(1)}"' in img
     # the slider has a name, every button one (symbols are not names), the radios their labels
     sliders = re.findall(r'<input\b[^>]*type="range"[^>]*>', html)
-    assert len(sliders) == 1 and f'aria-label="{demos.SLIDER_LABEL}"' in sliders[0]
+    assert len(sliders) == 1 and f'aria-label="{_explorer.SLIDER_LABEL}"' in sliders[0]
     buttons = re.findall(r"<button\b[^>]*>", html)
     assert len(buttons) == 9
     assert all(re.search(r'aria-label="[A-Z][a-z ]+"', b) for b in buttons), buttons
@@ -451,7 +465,7 @@ def test_animation_html_is_deterministic():
 
 def test_euler_animation_passes_through_the_lock():
     for seq in ("ZXZ", "ZYX"):
-        path = demos._euler_path(rl.plot.euler.parse_sequence(seq), 15)
+        path = euler._euler_path(euler.parse_sequence(seq), 15)
         levels = [rp.euler_explorer_state(a, seq)["level"] for a in path]
         assert levels[7] == "locked" and levels.count("locked") == 1
         assert levels[0] == "free" and levels[-1] == "free"

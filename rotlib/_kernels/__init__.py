@@ -24,6 +24,7 @@ rotations take milliseconds in pure numpy. Start with ``blocks`` (the layout ide
 ``quat.cd_product`` (why a quaternion product is four complex products).
 """
 
+from .._tolerances import ZERO_CHORD
 from .blocks import ZeroNormError, blockwise
 from .checks import all_finite, rotation_errors
 from .euler import euler_to_quaternion, matrix_to_euler
@@ -49,7 +50,6 @@ from .quat import (
 )
 from .scan import integrate_exp
 from .slerp import slerp
-from .tuning import ZERO_CHORD
 
 __all__ = [
     "ZERO_CHORD",

@@ -8,10 +8,11 @@ import functools
 import numpy as np
 
 from .._conventions import Sequence, parity, third_axis
+from .._tolerances import GIMBAL_LOCK_TOL
 from .blocks import blockwise
 from .matrix import elementary_rotation
 from .quat import cos_sin_half
-from .tuning import GIMBAL_LOCK_TOL, NEAR_LOCK
+from .tuning import NEAR_LOCK
 
 _mul, _add, _sub = np.multiply, np.add, np.subtract
 

@@ -2,8 +2,9 @@
 
 None of these changes a result beyond rounding; they decide how a batch is cut into pieces
 (block sizes) and where a formula switches to a safer form (thresholds). The tolerances that
-decide what input is *accepted* (``UNIT_ATOL``, ``ORTHOGONALITY_ATOL``) are policy, not tuning,
-and live with the checks in ``rotlib._validate``.
+decide a *verdict* (``UNIT_ATOL``, ``ORTHOGONALITY_ATOL``, ``GIMBAL_LOCK_TOL``, ``ZERO_CHORD``,
+the exercises' ``ATOL`` and ``CLOSE``) are policy, not tuning, and live in
+``rotlib._tolerances``.
 """
 
 from __future__ import annotations
@@ -47,17 +48,9 @@ NEAR_LOCK = 1e-2
 """Below this |sin β| (proper Euler) or |cos β| (Tait-Bryan), ``matrix_to_euler`` reads the third
 angle from the residual rotation instead of from two small matrix entries."""
 
-GIMBAL_LOCK_TOL = 1e-9
-r"""A matrix counts as gimbal-locked when the middle angle is within about this distance (in
-radians) of its locking value (:math:`|\sin\beta|` resp. :math:`|\cos\beta|` below it). Closer
-than this, the angles are still computed, but α and γ separately carry no information."""
-
 ANTIPODAL_SIN = 1e-12
 """Slerp endpoints with sin Ω below this, on the far side (Ω near π), count as antipodal: the great
 circle through them is not unique, and a fixed perpendicular one is taken."""
-
-ZERO_CHORD = 1e-12
-"""A lerp chord (nlerp, axis-angle lerp) shorter than this is the zero vector: no direction."""
 
 EXACT_ROTATION = 1e-12
 """A matrix whose ``R^T R`` is within this of I (every entry) is a rotation to rounding: its

@@ -16,17 +16,69 @@ The mechanism, used by every topic module:
   a list or a rotlib.Quaternion; you gave the string '4,4,-6,4'.");
 * the decorator :func:`checker` on every public checker turns an :class:`AnswerError` into that
   ✘ result, and lets every other exception through.
+
+The shape of a checker, the same in every topic module: None → :data:`NO_ANSWER`; read the
+answer (:func:`parse_numbers`, with ``shape=`` and ``hints=`` for the one-line errors of a wrong
+shape); the right answer (within :data:`ATOL`, :func:`near`); the table of the exercise's known
+mistakes, each a :class:`Mistake` (a predicate and its message), of which :func:`diagnose`
+returns the first that fits, or the fallback line. The tolerances (:data:`ATOL` for right,
+:data:`TYPED` for digits copied from a printout, :data:`CLOSE` for rounded by hand,
+:data:`ROUNDING`) are defined, with their reasons, in :mod:`rotlib._tolerances`; the few other
+literal tolerances of the topic modules (a relative one for counts of bytes, 0.5° for an angle
+in degrees) have their reason beside them.
+
+:data:`Answer` is the type of a student's answer: anything numpy reads as numbers (a list, an
+array, a rotlib.Quaternion), a string, SymPy objects, or None; whatever else is typed is answered
+with a ✘ line too, never an exception.
 """
 
 from __future__ import annotations
 
 import functools
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from numbers import Real
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
+from numpy.typing import ArrayLike
+
+from .._tolerances import ATOL, CLOSE, ROUNDING, TYPED
+
+if TYPE_CHECKING:
+    from sympy import Basic
+
+__all__ = [
+    "ATOL",
+    "CLOSE",
+    "NO_ANSWER",
+    "ROUNDING",
+    "TYPED",
+    "Answer",
+    "AnswerError",
+    "CheckResult",
+    "Mistake",
+    "as_numbers",
+    "check_expression",
+    "check_matrix",
+    "check_value",
+    "checker",
+    "describe",
+    "diagnose",
+    "finite_expression",
+    "near",
+    "near_pm",
+    "not_an_answer",
+    "parse_numbers",
+    "real_values",
+]
+
+Answer: TypeAlias = ArrayLike | str | None
+"""A student's answer, as typed: numbers (a number, a list, an array, a SymPy matrix), a string
+(a word, or numbers typed as text by mistake), or None (no answer yet). The checkers read more
+than the type says, on purpose: a rotlib.Quaternion, a SymPy expression, and whatever else was
+typed (a dict, a set, any object) is answered with a ✘ line, never an exception."""
 
 
 @dataclass(frozen=True)
@@ -78,7 +130,7 @@ def checker(f: Callable[..., CheckResult]) -> Callable[..., CheckResult]:
     """
 
     @functools.wraps(f)
-    def check(*args: object, **kwargs: object) -> CheckResult:
+    def check(*args: Any, **kwargs: Any) -> CheckResult:
         try:
             return f(*args, **kwargs)
         except AnswerError as exc:
@@ -87,7 +139,7 @@ def checker(f: Callable[..., CheckResult]) -> Callable[..., CheckResult]:
     return check
 
 
-def not_an_answer(expected: str, answer: object, gave: str | None = None) -> AnswerError:
+def not_an_answer(expected: str, answer: Answer, gave: str | None = None) -> AnswerError:
     """The error for an answer of the wrong kind: ``raise not_an_answer("a word", answer)``.
 
     Its message reads "Not an answer yet: give `expected`; you gave `gave`." (by default
@@ -101,12 +153,12 @@ def _short(text: str, limit: int = 40) -> str:
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
-def _symbols(x: object) -> str:
+def _symbols(x: Basic) -> str:
     names = sorted(map(str, x.free_symbols))
     return ", ".join(names[:4]) + (", …" if len(names) > 4 else "")
 
 
-def describe(x: object) -> str:
+def describe(x: Answer) -> str:
     """A short neutral description of a student's answer, e.g. ``the string '4,4,-6,4'``.
 
     It names the kind of object and, for small ones, shows it; never more than about 40
@@ -146,14 +198,14 @@ def describe(x: object) -> str:
     return f"an object of type {type(x).__name__}"
 
 
-def _is_quaternion(x: object) -> bool:
+def _is_quaternion(x: Answer) -> bool:
     from ..quaternion import Quaternion
 
     sym = sys.modules.get("rotlib.sym")  # loaded if the student can have made one
     return isinstance(x, Quaternion) or (sym is not None and isinstance(x, sym.Quaternion))
 
 
-def _leaf_problem(x: object) -> str | None:
+def _leaf_problem(x: Answer) -> str | None:
     """Why `x`, not a list, is not a real number (or an array of them), described; or None."""
     if x is None or isinstance(x, bool | np.bool_ | str | bytes | dict | set | frozenset):
         return describe(x)
@@ -182,7 +234,7 @@ def _leaf_problem(x: object) -> str | None:
     return None
 
 
-def _first_problem(x: object, path: str = "") -> tuple[str, str] | None:
+def _first_problem(x: Answer, path: str = "") -> tuple[str, str] | None:
     """The first entry of `x` (nested lists, tuples, object arrays) that is not a real number:
     its position, e.g. ``'[1][0]'`` (``''`` for `x` itself), and what it is."""
     if isinstance(x, np.ndarray) and x.dtype.kind == "O":
@@ -197,7 +249,7 @@ def _first_problem(x: object, path: str = "") -> tuple[str, str] | None:
     return None if problem is None else (path, problem)
 
 
-def _float_array(x: object) -> np.ndarray | str:
+def _float_array(x: Answer) -> np.ndarray | str:
     """`x` as a float array, or a description (for the student) of why it is not numbers.
 
     Accepts numbers, nested lists and tuples of numbers, numpy arrays, SymPy numbers and
@@ -239,28 +291,34 @@ def _count(shape: tuple[int, ...]) -> str:
 
 
 def parse_numbers(
-    answer: object, what: str, expected: str, shape: tuple[int, ...] | None = None
+    answer: Answer,
+    what: str,
+    expected: str,
+    shape: tuple[int, ...] | None = None,
+    hints: Mapping[tuple[int, ...], str] | None = None,
 ) -> np.ndarray:
     """The student's `answer` as a finite float array, or :class:`AnswerError` saying why not.
 
     Parameters
     ----------
-    answer : object
+    answer : Answer
         What the student typed (not None: the checker answers None with :data:`NO_ANSWER`).
     what : str
         How the message names the answer, e.g. ``"your quaternion"``.
     expected : str
         What the exercise wants, in words, e.g. ``"four numbers (s, x, y, z), e.g. as a list"``.
     shape : tuple of int, optional
-        The shape the array must have; without it the checker checks the shape itself (and can
-        say more, e.g. that three numbers are a quaternion without its scalar part).
+        The shape the array must have; without it the checker checks the shape itself.
+    hints : mapping of shape to str, optional
+        The line for an answer of one of these (wrong) shapes, in place of the generic "give
+        `expected`; you gave 3 numbers", e.g. ``{(3,): "... Did you forget the scalar part?"}``.
 
     Raises
     ------
     AnswerError
         If the answer is not numbers (a string, a dict, a bool, None inside a list, symbols, a
-        ragged nested list, ...), has another shape than `shape`, or has NaN or infinite
-        entries. Its message is the one line the student sees.
+        ragged nested list, ...), has a shape of `hints` or another shape than `shape`, or has
+        NaN or infinite entries. Its message is the one line the student sees.
 
     Examples
     --------
@@ -276,6 +334,8 @@ def parse_numbers(
     a = _float_array(answer)
     if isinstance(a, str):
         raise not_an_answer(expected, answer, a)
+    if hints and a.shape in hints:
+        raise AnswerError(hints[a.shape])
     if shape is not None and a.shape != tuple(shape):
         raise not_an_answer(expected, answer, describe(answer) if a.ndim == 0 else _count(a.shape))
     if not np.all(np.isfinite(a)):
@@ -299,19 +359,19 @@ def finite_expression(expr, what: str, expected: str):
     return expr
 
 
-def real_values(value: object) -> np.ndarray:
+def real_values(value: ArrayLike) -> np.ndarray:
     """A value of the student's lambdified expression as a finite float array.
 
     Raises
     ------
     ValueError
-        If the value is not real (an imaginary part above 1e-12) or not finite (say, sqrt of a
-        negative number evaluated by numpy).
+        If the value is not real (an imaginary part above :data:`ROUNDING`) or not finite (say,
+        sqrt of a negative number evaluated by numpy).
     """
     with np.errstate(all="ignore"):
         a = np.asarray(value)
     if np.iscomplexobj(a):
-        if np.abs(a.imag).max(initial=0.0) > 1e-12:
+        if np.abs(a.imag).max(initial=0.0) > ROUNDING:
             raise ValueError("not real")
         a = a.real
     a = a.astype(float)
@@ -321,7 +381,7 @@ def real_values(value: object) -> np.ndarray:
 
 
 def as_numbers(
-    x: object, what: str, expected: str = "numbers (a number, a list or an array)"
+    x: ArrayLike, what: str, expected: str = "numbers (a number, a list or an array)"
 ) -> np.ndarray:
     """`x` as a float array, or TypeError saying what `what` must be (no shape check here).
 
@@ -335,12 +395,60 @@ def as_numbers(
     return a
 
 
+# --- comparing, and the table of known mistakes --------------------------------------------------
+
+
+def near(a: ArrayLike, b: ArrayLike, tol: float = ATOL) -> bool:
+    """Whether every entry of `a` is within `tol` of `b` (``<=``: at `tol` itself, still near)."""
+    d = np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))
+    return bool(d.size == 0 or d.max() <= tol)
+
+
+def near_pm(a: ArrayLike, b: ArrayLike, tol: float = ATOL) -> bool:
+    """Whether `a` is :func:`near` `b` or `-b`: the same rotation, for quaternions (q and -q)."""
+    return near(a, b, tol) or near(a, -np.asarray(b, dtype=float), tol)
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A known mistake of an exercise: `when` it fits the student's answer, the line `message`.
+
+    A topic module lists its exercise's mistakes in the order they are tried (the most specific
+    first) and lets :func:`diagnose` pick; `when` is a predicate of the parsed answer, usually
+    ``lambda a: near(a, slip_value, TYPED)``.
+    """
+
+    when: Callable[[np.ndarray], bool]
+    message: str
+
+
+def diagnose(
+    answer: np.ndarray, mistakes: Iterable[Mistake], otherwise: str | CheckResult
+) -> CheckResult:
+    """The ✘ result of the first mistake in `mistakes` that fits `answer`, else of `otherwise`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlib.exercises._check import Mistake, diagnose, near
+    >>> slips = [Mistake(lambda a: near(a, [1, 0]), "Not yet: that is x, not y.")]
+    >>> diagnose(np.array([1.0, 0.0]), slips, "Not yet.")
+    ✘ Not yet: that is x, not y.
+    >>> diagnose(np.array([0.0, 0.0]), slips, "Not yet.")
+    ✘ Not yet.
+    """
+    for mistake in mistakes:
+        if mistake.when(answer):
+            return CheckResult(False, mistake.message)
+    return otherwise if isinstance(otherwise, CheckResult) else CheckResult(False, otherwise)
+
+
 # --- the generic checkers ------------------------------------------------------------------------
 
 
 @checker
 def check_value(
-    answer: object, expected: object, what: str = "your answer", atol: float = 1e-9
+    answer: Answer, expected: ArrayLike, what: str = "your answer", atol: float = ATOL
 ) -> CheckResult:
     """Compare a number or array with the expected one, entry by entry, within `atol`."""
     if answer is None:
@@ -364,7 +472,7 @@ def check_value(
 
 @checker
 def check_matrix(
-    answer: object, expected: object, what: str = "your matrix", atol: float = 1e-9
+    answer: Answer, expected: ArrayLike, what: str = "your matrix", atol: float = ATOL
 ) -> CheckResult:
     """Compare a 3x3 (or any) matrix with the expected one; SymPy matrices are evaluated first."""
     if answer is None:
@@ -374,8 +482,8 @@ def check_matrix(
 
 @checker
 def check_expression(
-    answer: object,
-    expected: object,
+    answer: Answer,
+    expected: ArrayLike,
     symbols,
     what: str = "your expression",
     samples: int = 5,
@@ -437,6 +545,6 @@ def check_expression(
                 va = real_values(fa(*point))
         except Exception:
             return CheckResult(False, f"Not yet: {what} has no finite real value at {at}.")
-        if not np.allclose(va, ve, atol=1e-9, rtol=1e-9):
+        if not np.allclose(va, ve, atol=ATOL, rtol=ATOL):
             return CheckResult(False, f"Not yet: {what} differs from the expected one at {at}.")
     return CheckResult(True, f"Correct: {what} equals the expected expression.")

@@ -13,10 +13,25 @@ the answer is not of the asked kind (a string, NaN, a wrong shape).
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from .._tolerances import UNIT_ATOL
 from ..axis_angle import axis_angle_to_matrix, matrix_to_axis_angle, rodrigues
 from ..matrices import skew
-from ._check import NO_ANSWER, CheckResult, as_numbers, checker, not_an_answer, parse_numbers
+from ._check import (
+    ATOL,
+    CLOSE,
+    NO_ANSWER,
+    ROUNDING,
+    TYPED,
+    Answer,
+    CheckResult,
+    as_numbers,
+    checker,
+    near,
+    not_an_answer,
+    parse_numbers,
+)
 
 __all__ = [
     "check_axis_angle_of_matrix",
@@ -27,8 +42,6 @@ __all__ = [
     "slide_cross_product_matrix",
 ]
 
-_ATOL = 1e-9
-_CLOSE = 1e-2  # an answer this near the right one was rounded by hand: "round to more digits"
 _NAMES = ("x", "y", "z")
 
 
@@ -36,12 +49,12 @@ _VECTOR = "three numbers, e.g. as a list"
 _PAIR = "a pair (axis, angle): a unit 3-vector and an angle in radians"
 
 
-def _array(x: object, what: str, shape: tuple[int, ...]) -> np.ndarray:
+def _array(x: ArrayLike, what: str, shape: tuple[int, ...]) -> np.ndarray:
     """`x` as a float array; TypeError when it is not numbers at all."""
     return as_numbers(x, what, f"numbers (a list or array of shape {shape})")
 
 
-def slide_cross_product_matrix(u: object) -> np.ndarray:
+def slide_cross_product_matrix(u: ArrayLike) -> np.ndarray:
     r"""The matrix the slide "Axis-Angle to rotation Matrix" prints for :math:`[u]_\times`.
 
     .. math:: \begin{pmatrix}0&-u_x&-u_y\\u_y&0&-u_z\\-u_y&u_x&0\end{pmatrix}
@@ -61,7 +74,7 @@ def _entry_formula(i: int, j: int) -> str:
 
 
 @checker
-def check_cross_product_matrix(answer: object, u: object) -> CheckResult:
+def check_cross_product_matrix(answer: Answer, u: ArrayLike) -> CheckResult:
     r"""Check a cross-product matrix :math:`[u]_\times`: :math:`[u]_\times v = u\times v`.
 
     Parameters
@@ -85,28 +98,28 @@ def check_cross_product_matrix(answer: object, u: object) -> CheckResult:
     if A.shape != (3, 3):
         return CheckResult(False, f"[u]× is a 3x3 matrix; yours has shape {A.shape}.")
     K = skew(uu)
-    if np.allclose(A, K, atol=_ATOL, rtol=0):
+    if np.allclose(A, K, atol=ATOL, rtol=0):
         return CheckResult(True, "Correct: [u]× v = u × v for every v, and [u]×ᵀ = −[u]×.")
-    if np.allclose(A, slide_cross_product_matrix(uu), atol=_ATOL, rtol=0):
+    if np.allclose(A, slide_cross_product_matrix(uu), atol=ATOL, rtol=0):
         return CheckResult(
             False,
             "This is the matrix printed on the slide, which is wrong: "
             "it is not even antisymmetric, and its first row gives "
             "−u_x v_y − u_y v_z instead of (u × v)_x = u_y v_z − u_z v_y.",
         )
-    if np.allclose(A, K.T, atol=_ATOL, rtol=0):
+    if np.allclose(A, K.T, atol=ATOL, rtol=0):
         return CheckResult(
             False,
             "This is the transpose −[u]×: it computes v × u = −(u × v). "
             "Swap the signs (row x is (0, −u_z, u_y)).",
         )
     diff = np.abs(A - K)
-    i, j = (int(n) for n in np.argwhere(diff > _ATOL)[0])
+    i, j = (int(n) for n in np.argwhere(diff > ATOL)[0])
     msg = (
         f"Not yet: entry ({i}, {j}) (row {_NAMES[i]}, column {_NAMES[j]}) is {A[i, j]:.6g}, "
         f"it should be {_entry_formula(i, j)} = {K[i, j]:.6g}."
     )
-    if not np.allclose(A, -A.T, atol=_ATOL, rtol=0):
+    if not np.allclose(A, -A.T, atol=ATOL, rtol=0):
         msg += " Note also that [u]× must be antisymmetric (Kᵀ = −K); yours is not."
     msg += f" Hint: row {_NAMES[i]} of [u]× v is the {_NAMES[i]} component of u × v."
     return CheckResult(False, msg)
@@ -119,7 +132,7 @@ def _rotation_angle_between(A: np.ndarray, B: np.ndarray) -> float:
 
 
 @checker
-def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
+def check_axis_angle_of_matrix(answer: Answer, R: ArrayLike) -> CheckResult:
     r"""Check an axis and an angle read off the rotation matrix R: is :math:`R(\theta, a) = R`?
 
     Parameters
@@ -162,20 +175,20 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
     if angle.shape != ():
         return CheckResult(False, f"The angle must be one number; yours has shape {angle.shape}.")
     n = float(np.linalg.norm(axis))
-    if abs(n - 1.0) > 1e-6:
+    if abs(n - 1.0) > UNIT_ATOL:
         return CheckResult(
             False,
             f"The axis must be a unit vector; yours has length {n:.6g}. Divide it by its length.",
         )
     th = float(angle)
     mine = axis_angle_to_matrix(axis, th)
-    if np.abs(mine - M).max() <= 1e-6:
+    if near(mine, M, TYPED):
         return CheckResult(
             True,
             "Correct: R(θ, a) = R. (The same rotation is also (−a, −θ), "
             "(−a, 2π − θ), and θ + 2πk for any whole k.)",
         )
-    if abs(th) > 2 * np.pi and np.abs(axis_angle_to_matrix(axis, np.radians(th)) - M).max() <= 1e-6:
+    if abs(th) > 2 * np.pi and near(axis_angle_to_matrix(axis, np.radians(th)), M, TYPED):
         return CheckResult(
             False,
             f"Not yet: {th:g} looks like degrees. The angle must be in "
@@ -183,7 +196,7 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
             "write it with np.pi).",
         )
     moved = float(np.linalg.norm(M @ axis - axis))
-    if moved > 1e-6:
+    if moved > TYPED:
         return CheckResult(
             False,
             f"Not yet: R moves your axis (|R a − a| = {moved:.3g}), so it "
@@ -195,7 +208,7 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
     sin_t = float(axis @ np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])) / 2
     right = float(np.arctan2(sin_t, cos_t))
     off = _rotation_angle_between(mine, M)
-    if np.cos(th + right) > 1 - 1e-9:
+    if np.cos(th + right) > 1 - ATOL:
         return CheckResult(
             False,
             f"Not yet: the axis is right, but you rotate the wrong way: "
@@ -211,7 +224,9 @@ def check_axis_angle_of_matrix(answer: object, R: object) -> CheckResult:
 
 
 @checker
-def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) -> CheckResult:
+def check_rodrigues_by_hand(
+    answer: Answer, v: ArrayLike, a: ArrayLike, theta: float
+) -> CheckResult:
     r"""Check a vector rotated by hand with Rodrigues' formula.
 
     Parameters
@@ -241,10 +256,10 @@ def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) 
     w = parse_numbers(answer, "your vector", _VECTOR)
     if w.shape != (3,):
         return CheckResult(False, f"v' is a 3-vector; yours has shape {w.shape}.")
-    tol = 1e-6
-    if np.abs(w - expected).max() <= tol:
+    tol = TYPED
+    if near(w, expected, tol):
         return CheckResult(True, "Correct: that is R(θ, a) v.")
-    if np.abs(w - rodrigues(vv, aa, -float(theta))).max() <= tol:
+    if near(w, rodrigues(vv, aa, -float(theta)), tol):
         return CheckResult(
             False,
             "Not yet: this is the rotation by −θ. Check the sign of the last "
@@ -252,7 +267,7 @@ def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) 
         )
     c, s = np.cos(float(theta)), np.sin(float(theta))
     raw = c * vv + (1 - c) * float(a_given @ vv) * a_given + s * np.cross(a_given, vv)
-    if abs(np.linalg.norm(a_given) - 1) > tol and np.abs(w - raw).max() <= _CLOSE:
+    if abs(np.linalg.norm(a_given) - 1) > tol and np.abs(w - raw).max() <= CLOSE:
         return CheckResult(
             False,
             f"Not yet: you used a = {np.round(a_given, 6).tolist()} as it "
@@ -260,7 +275,7 @@ def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) 
             "(divide it by its length): the formula needs a unit axis.",
         )
     off = float(np.abs(w - expected).max())
-    if off <= _CLOSE:
+    if off <= CLOSE:
         return CheckResult(
             False,
             f"Close: your vector is within {off:.1g} of R(θ, a) v, which is "
@@ -288,7 +303,7 @@ def check_rodrigues_by_hand(answer: object, v: object, a: object, theta: float) 
     )
 
 
-def _unit_answer(answer: object, what: str) -> np.ndarray | CheckResult:
+def _unit_answer(answer: Answer, what: str) -> np.ndarray | CheckResult:
     w = parse_numbers(answer, what, _VECTOR)
     if w.shape != (3,):
         return CheckResult(False, f"{what} is a 3-vector; yours has shape {w.shape}.")
@@ -301,7 +316,7 @@ def _degrees_between(x: np.ndarray, y: np.ndarray) -> float:
 
 
 @checker
-def check_slerp_vectors(answer: object, u: object, v: object, t: float) -> CheckResult:
+def check_slerp_vectors(answer: Answer, u: ArrayLike, v: ArrayLike, t: float) -> CheckResult:
     r"""Check the slerp of two unit vectors, :math:`w = \frac{\sin(1-t)\theta}{\sin\theta}u +
     \frac{\sin t\theta}{\sin\theta}v` with :math:`\cos\theta = u\cdot v`.
 
@@ -337,7 +352,7 @@ def check_slerp_vectors(answer: object, u: object, v: object, t: float) -> Check
     uu, vv = uu / np.linalg.norm(uu), vv / np.linalg.norm(vv)
     tt = float(t)
     th = np.arccos(np.clip(uu @ vv, -1.0, 1.0))
-    if not 1e-6 < th < np.pi - 1e-6:
+    if not TYPED < th < np.pi - TYPED:
         raise ValueError("u and v must not be parallel (the slide asks for linearly independent)")
     if answer is None:
         return NO_ANSWER
@@ -351,44 +366,44 @@ def check_slerp_vectors(answer: object, u: object, v: object, t: float) -> Check
     expected = slerp_w(tt)
     want = np.degrees(tt * th)
     off = float(np.abs(w - expected).max())
-    if off <= 1e-6:
+    if off <= TYPED:
         return CheckResult(
             True,
             f"Correct: w is the unit vector at angle tθ = {want:.4g}° from u, "
             "in the plane of u and v.",
         )
     lerp = (1 - tt) * uu + tt * vv
-    if np.abs(w - lerp).max() <= 1e-6:
+    if near(w, lerp, TYPED):
         return CheckResult(
             False,
             "Not yet: that is lerp, (1 − t) u + t v, a point on the chord "
             f"from u to v: its length is {np.linalg.norm(lerp):.6g}, not 1. "
             "Slerp stays on the sphere.",
         )
-    if np.abs(w - lerp / np.linalg.norm(lerp)).max() <= 1e-6:
+    if near(w, lerp / np.linalg.norm(lerp), TYPED):
         return CheckResult(
             False,
             "Not yet: that is normalised lerp, a unit vector in the right "
             f"plane, but at {_degrees_between(uu, w):.4g}° from u instead of "
             f"tθ = {want:.4g}°: equal steps of t are not equal angles on the chord.",
         )
-    if np.abs(w - slerp_w(1 - tt)).max() <= 1e-6:
+    if near(w, slerp_w(1 - tt), TYPED):
         return CheckResult(
             False,
             "Not yet: α and β are swapped. Your w is at angle tθ from v, "
             "not from u; the weight of u is sin((1 − t)θ)/sin θ.",
         )
-    if off <= _CLOSE:
+    if off <= CLOSE:
         return CheckResult(
             False,
             f"Close: your w is within {off:.1g} of the slerp, which is "
             "rounding. Round to more digits (or keep np.sqrt(3) exact).",
         )
     n = float(np.linalg.norm(w))
-    if abs(n - 1) > 1e-6:
+    if abs(n - 1) > UNIT_ATOL:
         return CheckResult(False, f"Not yet: w must be a unit vector; yours has length {n:.6g}.")
     normal = np.cross(uu, vv) / np.sin(th)
-    if abs(float(w @ normal)) > 1e-6:
+    if abs(float(w @ normal)) > TYPED:
         return CheckResult(
             False,
             "Not yet: w must lie in the plane of u and v (w = α u + β v), "
@@ -403,7 +418,7 @@ def check_slerp_vectors(answer: object, u: object, v: object, t: float) -> Check
 
 @checker
 def check_composed_axis_prediction(
-    answer: object, first: object, second: object, angle: float
+    answer: Answer, first: ArrayLike, second: ArrayLike, angle: float
 ) -> CheckResult:
     r"""Check a predicted axis of :math:`R(\theta, b)\,R(\theta, a)` (θ about a, then about b).
 
@@ -444,14 +459,14 @@ def check_composed_axis_prediction(
     if isinstance(c, CheckResult):
         return c
     n = float(np.linalg.norm(c))
-    if n < 1e-12:
+    if n < ROUNDING:
         return CheckResult(
             False, "Not yet: the zero vector has no direction; give a vector along the axis."
         )
     c = c / n
 
     def same_line(x: np.ndarray) -> bool:
-        return abs(abs(float(c @ x)) - 1) <= 1e-6
+        return abs(abs(float(c @ x)) - 1) <= TYPED
 
     truth, phi = (np.asarray(x) for x in _axis_of(R))
     if same_line(truth):
@@ -468,7 +483,7 @@ def check_composed_axis_prediction(
             f"{np.degrees(float(phi)):.4g}°.",
         )
     other = _axis_of(axis_angle_to_matrix(a, th) @ axis_angle_to_matrix(b, th))[0]
-    if same_line((a + b) / max(float(np.linalg.norm(a + b)), 1e-300)):
+    if same_line((a + b) / max(float(np.linalg.norm(a + b)), np.finfo(float).tiny)):
         return CheckResult(
             False,
             "Not yet: that is the direction of θ a + θ b, the sum of the "

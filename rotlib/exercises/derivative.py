@@ -12,14 +12,22 @@ Each returns a :class:`~rotlib.exercises._check.CheckResult` that says what is w
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..quaternion import Quaternion
 from ._check import (
+    CLOSE,
     NO_ANSWER,
+    ROUNDING,
+    TYPED,
+    Answer,
     CheckResult,
+    Mistake,
     as_numbers,
     checker,
     describe,
+    diagnose,
+    near,
     not_an_answer,
     parse_numbers,
 )
@@ -31,10 +39,8 @@ __all__ = [
     "check_unit_keeping_integrators",
 ]
 
-_ATOL = 1e-9
 
-
-def _quaternion_answer(answer: object) -> np.ndarray:
+def _quaternion_answer(answer: Answer) -> np.ndarray:
     """A quaternion answer (a rotlib.Quaternion or four numbers) as an array (4,)."""
     return parse_numbers(answer, "your q̇", "a rotlib.Quaternion or four numbers (s, x, y, z)")
 
@@ -44,7 +50,7 @@ def _product(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 @checker
-def check_q_dot_at_start(answer: object, q0: object, omega: object) -> CheckResult:
+def check_q_dot_at_start(answer: Answer, q0: ArrayLike, omega: ArrayLike) -> CheckResult:
     r"""Check :math:`\dot q(0) = \frac12\,(0, \omega)\,q_0` (ω in world coordinates).
 
     Parameters
@@ -83,55 +89,50 @@ def check_q_dot_at_start(answer: object, q0: object, omega: object) -> CheckResu
     wq = np.concatenate([[0.0], w])
     right = 0.5 * _product(wq, q)
     body = 0.5 * _product(q, wq)
-
-    def near(x):
-        return bool(np.abs(a - x).max() <= _ATOL)
-
-    if near(right):
+    if near(a, right):
         return CheckResult(True, "Correct: q̇(0) = ½ (0, ω) q0.")
-    if near(2 * right):
-        return CheckResult(
-            False,
+    mistakes = [
+        Mistake(
+            lambda a: near(a, 2 * right),
             "Twice the right value: the derivative is ½ ω q, with the ½ "
             "of the half angle θ/2 = |ω|t/2.",
-        )
-    if near(body):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, body),
             "This is ½ q0 ω, the product in the other order: that is the "
             "derivative when ω is given in body coordinates. Here ω is in world "
             "coordinates, so ω multiplies from the left: ½ ω q0.",
-        )
-    if near(2 * body):
-        return CheckResult(
-            False, "Two slips: the order (q0 ω is the body-frame form; here ω q0) and the factor ½."
-        )
-    if near(-right):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, 2 * body),
+            "Two slips: the order (q0 ω is the body-frame form; here ω q0) and the factor ½.",
+        ),
+        Mistake(
+            lambda a: near(a, -right),
             "The sign is flipped: this is the derivative for −q0 (or for "
             "−ω). q0 and −q0 are one rotation, but the exercise fixes q0.",
-        )
-    if near(0.5 * np.concatenate([[0.0], w])):
-        return CheckResult(
-            False, "This is ½ (0, ω) alone, the derivative at the identity. Multiply by q0: ½ ω q0."
-        )
+        ),
+        Mistake(
+            lambda a: near(a, 0.5 * wq),
+            "This is ½ (0, ω) alone, the derivative at the identity. Multiply by q0: ½ ω q0.",
+        ),
+    ]
     msg = f"Not yet: your q̇ differs from the expected one by up to {np.abs(a - right).max():.3g}."
-    if abs(float(a @ q)) > 1e-6:
+    if abs(float(a @ q)) > TYPED:
         msg += (
             f" Also q0·q̇ = {float(a @ q):.3g} should be 0: for a unit quaternion "
             "d|q|²/dt = 2 q·q̇ = 0."
         )
     msg += " Hint: (0, ω)(s, u) = (−ω·u, sω + ω × u)."
-    return CheckResult(False, msg)
+    return diagnose(a, mistakes, msg)
 
 
-def _unit_vector_answer(answer: object) -> np.ndarray | CheckResult:
+def _unit_vector_answer(answer: Answer) -> np.ndarray | CheckResult:
     a = parse_numbers(answer, "your direction", "three numbers (a direction, e.g. [0, 1, 0])")
     if a.shape != (3,):
         return CheckResult(False, f"A direction is three numbers; yours has shape {a.shape}.")
     n = float(np.linalg.norm(a))
-    if n < 1e-12:
+    if n < ROUNDING:
         return CheckResult(False, "The zero vector points nowhere: give a direction.")
     return a / n
 
@@ -142,7 +143,7 @@ def _angle(a: np.ndarray, b: np.ndarray) -> float:
 
 @checker
 def check_spin_prediction(
-    answer: object, q0: object, omega_body: object, t: float, axis: int = 0
+    answer: Answer, q0: ArrayLike, omega_body: ArrayLike, t: float, axis: int = 0
 ) -> CheckResult:
     r"""Check a predicted direction of a body axis after spinning at ω (body coordinates).
 
@@ -197,16 +198,16 @@ def check_spin_prediction(
 
     theta = rate * float(t)
     right = body_turn(theta)
-    if _angle(a, right) <= 1e-6:
+    if _angle(a, right) <= TYPED:
         d = ", ".join(f"{c:.4g}" for c in np.round(right, 4) + 0.0)
         return CheckResult(True, f"Correct: the {name} axis of the body points along ({d}).")
-    if _angle(a, right) <= 0.02:
+    if _angle(a, right) <= CLOSE:
         return CheckResult(
             False,
             "Close, but not exact: compute with more digits (the angle "
             f"between yours and the right direction is {_angle(a, right):.2g} rad).",
         )
-    diagnoses = [
+    slips = [
         (
             world_turn(theta),
             "You turned about the world axis along ω. Here ω is given in body "
@@ -236,11 +237,13 @@ def check_spin_prediction(
             f"This is where the {name} axis starts, at t = 0: it moves, because ω is not along it.",
         ),
     ]
-    for wrong, msg in diagnoses:
-        if _angle(a, wrong) <= 1e-6 and _angle(wrong, right) > 1e-6:
-            return CheckResult(False, msg)
-    return CheckResult(
-        False,
+    mistakes = [
+        Mistake(lambda a, w=wrong: _angle(a, w) <= TYPED and _angle(w, right) > TYPED, msg)
+        for wrong, msg in slips
+    ]
+    return diagnose(
+        a,
+        mistakes,
         f"Not yet: your direction is {_angle(a, right):.3g} rad away from "
         f"the right one. Find first the body's spin axis in the world, "
         f"q0 ω̂ q0*, then turn the {name} axis about it by |ω|t.",
@@ -265,7 +268,7 @@ _WHY = {
 
 
 @checker
-def check_unit_keeping_integrators(answer: object) -> CheckResult:
+def check_unit_keeping_integrators(answer: Answer) -> CheckResult:
     r"""Which integrators keep :math:`|q| = 1` exactly (up to rounding)? Letters A-D.
 
     Parameters

@@ -16,18 +16,37 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from .._conventions import AXES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES, parse_sequence
+from .._conventions import (
+    AXES,
+    PROPER_EULER_SEQUENCES,
+    TAIT_BRYAN_SEQUENCES,
+    Sequence,
+    parse_sequence,
+)
+from .._tolerances import GIMBAL_LOCK_TOL
 from ..euler import GimbalLockWarning, euler_to_matrix, matrix_to_euler
 from ..matrices import is_rotation_matrix
-from ._check import NO_ANSWER, CheckResult, check_value, checker, parse_numbers
+from ._check import (
+    ATOL,
+    NO_ANSWER,
+    ROUNDING,
+    TYPED,
+    Answer,
+    CheckResult,
+    check_value,
+    checker,
+    near,
+    parse_numbers,
+)
 
 __all__ = ["check_euler_angles", "check_euler_matrix", "check_gimbal_lock_betas"]
 
 _NAMES = ("α", "β", "γ")
 
 
-def _numbers(x: object, what: str, expected: str) -> np.ndarray:
+def _numbers(x: ArrayLike, what: str, expected: str) -> np.ndarray:
     """`x` as a float array; TypeError saying what is expected for anything else."""
     if isinstance(x, (str, bytes, dict, set)):
         raise TypeError(f"{what} must be {expected}, got {type(x).__name__} {x!r}"[:200])
@@ -47,7 +66,7 @@ def _numbers(x: object, what: str, expected: str) -> np.ndarray:
     return a
 
 
-def _sequence(seq: object):
+def _sequence(seq: str) -> Sequence:
     if not isinstance(seq, str):
         raise TypeError(f"seq must be a sequence string such as 'ZXZ', got {type(seq).__name__}")
     return parse_sequence(seq)
@@ -70,7 +89,7 @@ def product_formula(seq: str) -> str:
 
 
 @checker
-def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> CheckResult:
+def check_euler_matrix(answer: Answer, angles: ArrayLike, seq: str = "ZXZ") -> CheckResult:
     r"""Check a rotation matrix built for the Euler / Tait-Bryan angles `angles` of `seq`.
 
     Parameters
@@ -85,7 +104,7 @@ def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> Chec
     Returns
     -------
     CheckResult
-        Correct if `answer` equals ``euler_to_matrix(angles, seq)`` within 1e-9. If not, it says
+        Correct if `answer` equals ``euler_to_matrix(angles, seq)`` within ``ATOL``. If not, it says
         whether the answer is the product in reversed order (the other-case sequence: the
         extrinsic instead of the intrinsic one, or vice versa), the transpose, the matrix of
         another sequence (a wrong axis), or which entry differs.
@@ -117,10 +136,10 @@ def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> Chec
     what = f"your matrix for '{seq}'"
     if M.shape != (3, 3):
         return CheckResult(False, f"{what} has shape {M.shape}, expected a 3x3 matrix.")
-    tol = 1e-9
+    tol = ATOL
 
     def close(other: np.ndarray) -> bool:
-        return bool(np.abs(M - other).max() <= tol)
+        return near(M, other, tol)
 
     if close(expected):
         return CheckResult(True, f"Correct: {what} is {product_formula(seq)}.")
@@ -156,8 +175,7 @@ def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> Chec
                 f"a wrong axis. '{seq}' is {product_formula(seq)}.",
             )
     res = check_value(M, expected, what, tol)
-    det = float(np.linalg.det(M))
-    if abs(det - 1.0) > 1e-6 or np.abs(M.T @ M - np.eye(3)).max() > 1e-6:
+    if not is_rotation_matrix(M):  # the library's one rotation test
         return CheckResult(
             False,
             res.message + " It is not even a rotation matrix (R^T R != I or det R != 1): "
@@ -166,7 +184,7 @@ def check_euler_matrix(answer: object, angles: object, seq: str = "ZXZ") -> Chec
     return res
 
 
-def _in_ranges(sq, ang: np.ndarray, tol: float = 1e-12) -> bool:
+def _in_ranges(sq: Sequence, ang: np.ndarray, tol: float = ROUNDING) -> bool:
     a, b, c = ang
     outer = abs(a) <= np.pi + tol and abs(c) <= np.pi + tol
     middle = (-tol <= b <= np.pi + tol) if sq.proper else (abs(b) <= np.pi / 2 + tol)
@@ -178,7 +196,7 @@ def _fmt(ang: np.ndarray) -> str:
 
 
 @checker
-def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResult:
+def check_euler_angles(answer: Answer, R: ArrayLike, seq: str = "ZXZ") -> CheckResult:
     r"""Check Euler / Tait-Bryan angles found for the rotation matrix `R`.
 
     Parameters
@@ -192,7 +210,7 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
     Returns
     -------
     CheckResult
-        Correct for *any* angles with ``euler_to_matrix(answer, seq) == R`` (within 1e-8):
+        Correct for *any* angles with ``euler_to_matrix(answer, seq) == R`` (within ``ATOL``):
         angles differ by multiples of 2π, and (α + π, -β, γ + π) is the same rotation for
         proper Euler angles. The message says whether they are in rotlib's ranges (α, γ in
         [-π, π], β in [0, π] for proper Euler, [-π/2, π/2] for Tait-Bryan angles) and, if not,
@@ -221,7 +239,7 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
     target = _numbers(R, "R", "a 3x3 rotation matrix")
     if target.shape != (3, 3):
         raise ValueError(f"R must be a 3x3 rotation matrix, got shape {target.shape}")
-    if not is_rotation_matrix(target, atol=1e-6):
+    if not is_rotation_matrix(target):
         raise ValueError("R must be a rotation matrix (R^T R = I and det R = +1)")
     if answer is None:
         return NO_ANSWER
@@ -230,14 +248,15 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
         return CheckResult(
             False, f"your angles have shape {ang.shape}: give three numbers (alpha, beta, gamma)."
         )
-    tol = 1e-8
+    tol = ATOL
     M = euler_to_matrix(ang, seq)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", GimbalLockWarning)
         standard = matrix_to_euler(target, seq)
     beta = standard[1]
-    locked = abs(np.sin(beta)) < 1e-9 if sq.proper else abs(np.cos(beta)) < 1e-9
-    if np.abs(M - target).max() <= tol:
+    lock = abs(np.sin(beta)) if sq.proper else abs(np.cos(beta))
+    locked = lock < GIMBAL_LOCK_TOL  # as matrix_to_euler decides it
+    if near(M, target, tol):
         msg = f"Correct: these angles reproduce R in the sequence '{seq}'."
         if locked:
             if sq.proper:
@@ -259,7 +278,7 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
         return CheckResult(True, msg)
 
     def close(other: np.ndarray) -> bool:
-        return bool(np.abs(other - target).max() <= tol)
+        return near(other, target, tol)
 
     if close(euler_to_matrix(ang[::-1], seq)):
         return CheckResult(
@@ -284,26 +303,26 @@ def check_euler_angles(answer: object, R: object, seq: str = "ZXZ") -> CheckResu
     )
 
 
-def _lock_values(sq) -> tuple[float, ...]:
+def _lock_values(sq: Sequence) -> tuple[float, ...]:
     return (0.0, np.pi) if sq.proper else (-np.pi / 2, np.pi / 2)
 
 
 def _wrap(x: float) -> float:
-    """x wrapped to (-π, π]."""
+    """x wrapped to (-π, π]; within ATOL above -π is π (the check accepts up to π + ATOL)."""
     w = float(np.angle(np.exp(1j * x)))
-    return np.pi if abs(w + np.pi) < 1e-12 else w
+    return np.pi if abs(w + np.pi) <= ATOL else w
 
 
 def _name(x: float) -> str:
     names = {0.0: "0", np.pi: "π", np.pi / 2: "π/2", -np.pi / 2: "-π/2"}
     for val, n in names.items():
-        if abs(x - val) < 1e-9:
+        if abs(x - val) < ATOL:
             return n
     return f"{x:.4f}"
 
 
 @checker
-def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
+def check_gimbal_lock_betas(answer: Answer, seq: str) -> CheckResult:
     r"""Check the values of the middle angle β at which the sequence `seq` is gimbal-locked.
 
     Parameters
@@ -339,12 +358,12 @@ def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
         answer = list(answer)
     expected = "a list of angles in radians, e.g. [0.1, 0.2]"
     values = parse_numbers(answer, "your β values", expected).ravel()  # one number is a list too
-    if np.any(np.abs(values) > 2 * np.pi + 1e-9):
+    if np.any(np.abs(values) > 2 * np.pi + ATOL):
         return CheckResult(
             False,
             "Not yet: some of your values are larger than 2π; give β in radians, not degrees.",
         )
-    outside = [float(x) for x in values if not (-np.pi + 1e-9 < x <= np.pi + 1e-9)]
+    outside = [float(x) for x in values if not (-np.pi + ATOL < x <= np.pi + ATOL)]
     if outside:
         return CheckResult(
             False,
@@ -355,12 +374,12 @@ def check_gimbal_lock_betas(answer: object, seq: str) -> CheckResult:
     given: list[float] = []
     for x in values:
         w = _wrap(float(x))
-        if not any(abs(w - g) < 1e-6 for g in given):
+        if not any(abs(w - g) < TYPED for g in given):
             given.append(w)
     expected = _lock_values(sq)
     trig = "sin β = 0" if sq.proper else "cos β = 0"
-    missing = [e for e in expected if not any(abs(_wrap(e) - g) < 1e-6 for g in given)]
-    extra = [g for g in given if not any(abs(_wrap(e) - g) < 1e-6 for e in expected)]
+    missing = [e for e in expected if not any(abs(_wrap(e) - g) < TYPED for g in given)]
+    extra = [g for g in given if not any(abs(_wrap(e) - g) < TYPED for e in expected)]
     if not missing and not extra:
         kind = "proper Euler" if sq.proper else "Tait-Bryan"
         return CheckResult(

@@ -14,8 +14,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._tolerances import UNIT_ATOL
 from ..quaternion import Quaternion
-from ._check import NO_ANSWER, CheckResult, checker, parse_numbers
+from ._check import (
+    CLOSE,
+    NO_ANSWER,
+    TYPED,
+    Answer,
+    CheckResult,
+    Mistake,
+    checker,
+    diagnose,
+    near,
+    near_pm,
+    parse_numbers,
+)
 
 __all__ = [
     "LONG_WAY_Q1",
@@ -36,7 +49,7 @@ QUARTER_Q1 = Quaternion.from_axis_angle([0.0, 1.0, 0.0], np.pi / 2)
 """The end of :func:`check_slerp_quarter_angle`: 90° about y."""
 
 
-def _one_number(answer: object, what: str, unit: str) -> float | CheckResult:
+def _one_number(answer: Answer, what: str, unit: str) -> float | CheckResult:
     """`answer` as one float, or a CheckResult for a wrong shape (AnswerError for non-numbers)."""
     a = parse_numbers(answer, what, f"a number (an angle in {unit})")
     if a.size != 1:
@@ -45,7 +58,7 @@ def _one_number(answer: object, what: str, unit: str) -> float | CheckResult:
 
 
 @checker
-def check_long_way_turn(answer: object) -> CheckResult:
+def check_long_way_turn(answer: Answer) -> CheckResult:
     r"""Check the predicted signed angle (degrees, about +z) of slerp without the flip.
 
     The exercise: :math:`q_0 = (1, 0)` and :math:`q_1 = -(\cos 60°, \sin 60°\,z)` (the rotation
@@ -81,10 +94,7 @@ def check_long_way_turn(answer: object) -> CheckResult:
         return x
     right = -240.0
 
-    def near(y: float, tol: float = 1e-6) -> bool:
-        return abs(x - y) <= tol
-
-    if near(right):
+    if near(x, right, TYPED):
         return CheckResult(
             True,
             "Correct: Δq = q₁q₀* = (−1/2, −(√3/2) z) = (cos α, sin α a) with "
@@ -92,51 +102,51 @@ def check_long_way_turn(answer: object) -> CheckResult:
             "clockwise (seen from +z), the long way round to where +120° "
             "would have taken it.",
         )
-    if near(-240.0, 0.5):
+    if near(x, right, 0.5):  # degrees: -240 typed as -240.3, say
         return CheckResult(False, f"Close: {x:g} is −240° rounded; give it to more digits.")
     for y in (right, 120.0, -120.0, 240.0, 60.0, -60.0, 480.0, -480.0):
-        if near(np.radians(y), 1e-3):
+        if near(x, np.radians(y), CLOSE):
             return CheckResult(
                 False,
                 f"That looks like radians ({x:g} rad = {np.degrees(x):.6g}°);"
                 " the exercise asks for degrees.",
             )
-    if near(120.0):
+    if near(x, 120.0, TYPED):
         return CheckResult(
             False,
             "Not yet: +120° is the short way, what slerp does WITH the flip "
             "(shortest=True: q₀·q₁ < 0, so it uses −q₁). Without the flip it "
             "follows Δq(t) = (cos tα, sin tα a) with Δq = q₁q₀* = (−1/2, −(√3/2) z).",
         )
-    if near(240.0):
+    if near(x, 240.0, TYPED):
         return CheckResult(
             False,
             "Not yet: the amount is right (2α = 240°), but which way? "
             "a = (sv − hu + u×v)/sin α = (0, 0, −√3/2)/sin 120° = −z: clockwise "
             "seen from +z, so the sign is negative.",
         )
-    if near(-120.0):
+    if near(x, -120.0, TYPED):
         return CheckResult(
             False,
             "Not yet: q₀·q₁ = −1/2 < 0, so α = cos⁻¹(−1/2) = 120° > 90° and "
             "the rotation angle 2α is more than 180°. −120° would end 120° "
             "clockwise, which is not the end rotation.",
         )
-    if near(60.0) or near(-60.0):
+    if near(x, 60.0, TYPED) or near(x, -60.0, TYPED):
         return CheckResult(
             False,
             "Not yet: α = 60° (or 120°) is the angle of the quaternions on "
             "the sphere; the body turns by 2α (notebook 06: (cos α, sin α a) "
             "turns by 2α). Here α = cos⁻¹(q₀·q₁) = cos⁻¹(−1/2).",
         )
-    if near(480.0) or near(-480.0):
+    if near(x, 480.0, TYPED) or near(x, -480.0, TYPED):
         return CheckResult(
             False,
             "Not yet: −q₁ = (cos 240°, sin 240° z) would read as 480° about "
             "z, but the slide takes α = cos⁻¹(q₀·q₁) in [0°, 180°] = 120°, and "
             "the axis a = −z: the turn is 2α = 240° about −z.",
         )
-    if near(0.0):
+    if near(x, 0.0, TYPED):
         return CheckResult(False, "Not yet: q₁ is not q₀ (nor −q₀), so the body does turn.")
     return CheckResult(
         False,
@@ -145,17 +155,13 @@ def check_long_way_turn(answer: object) -> CheckResult:
     )
 
 
-def _as_quaternion4(answer: object, what: str) -> np.ndarray:
+def _as_quaternion4(answer: Answer, what: str) -> np.ndarray:
     expected = "a rotlib.Quaternion or four numbers (s, x, y, z)"
     return parse_numbers(answer, what, expected, shape=(4,))
 
 
-def _same_up_to_sign(a: np.ndarray, b: np.ndarray, tol: float) -> bool:
-    return min(np.abs(a - b).max(), np.abs(a + b).max()) <= tol
-
-
 @checker
-def check_slerp_halfway(answer: object) -> CheckResult:
+def check_slerp_halfway(answer: Answer) -> CheckResult:
     r"""Check :math:`\operatorname{slerp}(q_0, q_1, \frac12)` for :math:`q_0 = 1`, q1 = 90° about z.
 
     Parameters
@@ -184,57 +190,53 @@ def check_slerp_halfway(answer: object) -> CheckResult:
     a = _as_quaternion4(answer, "your quaternion")
     c8, s8 = np.cos(np.pi / 8), np.sin(np.pi / 8)
     right = np.array([c8, 0.0, 0.0, s8])
-    tol = 1e-9
-    if _same_up_to_sign(a, right, tol):
-        sign = "" if np.abs(a - right).max() <= tol else " (you gave −q, the same rotation)"
+    if near_pm(a, right):
+        sign = "" if near(a, right) else " (you gave −q, the same rotation)"
         return CheckResult(
             True,
             "Correct: (cos 22.5°, sin 22.5° z), the rotation by 45° about z, "
             f"halfway to 90°{sign}.",
         )
     q1 = np.array([np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)])
-    if _same_up_to_sign(a, q1, 1e-6):
-        return CheckResult(
-            False,
+    chord = (np.array([1.0, 0.0, 0.0, 0.0]) + q1) / 2
+    deg = np.array([np.cos(22.5), 0.0, 0.0, np.sin(22.5)])
+    n = float(np.linalg.norm(a))
+    mistakes = [
+        Mistake(
+            lambda a: near_pm(a, q1, TYPED),
             "Not yet: (cos 45°, sin 45° z) is the rotation by 90°, q₁ "
             "itself: a unit quaternion (cos α, sin α a) turns by 2α. Halfway, "
             "the body has turned 45°, so α = 22.5°.",
-        )
-    chord = (np.array([1.0, 0.0, 0.0, 0.0]) + q1) / 2
-    if _same_up_to_sign(a, chord, 1e-6):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near_pm(a, chord, TYPED),
             "Not yet: that is the chord (q₀ + q₁)/2, the un-normalised lerp; "
             f"its length is {np.linalg.norm(chord):.6g}, not 1. Divide by it "
             "(nlerp; at t = 1/2 it is slerp, by symmetry).",
-        )
-    n = float(np.linalg.norm(a))
-    if _same_up_to_sign(a, np.array([0.0, 0.0, s8, c8]), 1e-6):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near_pm(a, np.array([0.0, 0.0, s8, c8]), TYPED),
             "Not yet: you wrote the scalar last. rotlib and the lecture put "
             "it first: q = (s, x, y, z).",
-        )
-    deg = np.array([np.cos(22.5), 0.0, 0.0, np.sin(22.5)])
-    if _same_up_to_sign(a, deg, 1e-6):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near_pm(a, deg, TYPED),
             "Not yet: np.cos(22.5) takes 22.5 as radians. Use np.pi / 8 (or np.radians(22.5)).",
-        )
-    if _same_up_to_sign(a, np.array([c8, 0.0, 0.0, -s8]), 1e-6):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near_pm(a, np.array([c8, 0.0, 0.0, -s8]), TYPED),
             "Not yet: that turns by 45° about −z, the wrong way: the path "
             "goes from the identity towards +90° about +z.",
-        )
-    if _same_up_to_sign(a, right, 1e-3):
-        return CheckResult(
-            False, "Close: your numbers are rounded; give more digits (e.g. np.cos(np.pi / 8))."
-        )
-    if abs(n - 1.0) > 1e-6:
-        return CheckResult(
-            False, f"Not yet: a rotation is a unit quaternion; yours has length {n:.6g}."
-        )
+        ),
+        Mistake(
+            lambda a: near_pm(a, right, CLOSE),
+            "Close: your numbers are rounded; give more digits (e.g. np.cos(np.pi / 8)).",
+        ),
+        Mistake(
+            lambda a: abs(n - 1.0) > UNIT_ATOL,
+            f"Not yet: a rotation is a unit quaternion; yours has length {n:.6g}.",
+        ),
+    ]
     theta = float(
         np.degrees(
             4
@@ -244,15 +246,16 @@ def check_slerp_halfway(answer: object) -> CheckResult:
             )
         )
     )
-    return CheckResult(
-        False,
+    return diagnose(
+        a,
+        mistakes,
         f"Not yet: your rotation is {theta:.3g}° away from the halfway "
         "rotation. Use slerp = (cos tα, sin tα a) q₀ with q₀ = 1, a = z, α = 45°.",
     )
 
 
 @checker
-def check_slerp_quarter_angle(answer: object) -> CheckResult:
+def check_slerp_quarter_angle(answer: Answer) -> CheckResult:
     r"""Check the rotation angle (radians) between q0 and slerp(q0, q1, 1/4).
 
     q0 = 90° about x, q1 = 90° about y (:data:`QUARTER_Q0`, :data:`QUARTER_Q1`). Then
@@ -286,46 +289,46 @@ def check_slerp_quarter_angle(answer: object) -> CheckResult:
     if isinstance(x, CheckResult):
         return x
     right = np.pi / 6
-    if abs(x - right) <= 1e-9:
+    if near(x, right):
         return CheckResult(
             True,
             "Correct: cos α = q₀·q₁ = 1/2, α = π/3, and the rotation from q₀ "
             "to slerp(1/4) is Δq(1/4) = (cos(π/12), sin(π/12) a): the angle is "
             "2·(1/4)·α = π/6.",
         )
-    if abs(x - 30.0) <= 1e-6:
-        return CheckResult(
-            False,
+    mistakes = [
+        Mistake(
+            lambda x: near(x, 30.0, TYPED),
             "That is the right angle in degrees; the exercise asks for radians (np.radians(30)).",
-        )
-    if abs(x - right) <= 1e-3:
-        return CheckResult(False, f"Close: {x:g} is π/6 rounded; give more digits (np.pi / 6).")
-    if abs(x - np.pi / 12) <= 1e-6:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda x: near(x, right, CLOSE),
+            f"Close: {x:g} is π/6 rounded; give more digits (np.pi / 6).",
+        ),
+        Mistake(
+            lambda x: near(x, np.pi / 12, TYPED),
             "Not yet: π/12 = tα is the angle of the quaternions on the sphere; "
             "the rotation angle is twice that, 2tα.",
-        )
-    if abs(x - np.pi / 8) <= 1e-6:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda x: near(x, np.pi / 8, TYPED),
             "Not yet: π/8 is a quarter of the 90° of q₀'s own rotation. The "
             "angle FROM q₀ is a quarter of the rotation from q₀ to q₁, 2α with "
             "cos α = q₀·q₁.",
-        )
-    if abs(x - np.pi / 2) <= 1e-6:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda x: near(x, np.pi / 2, TYPED),
             "Not yet: π/2 = 2·(3/4)·α is the angle to q₁; the exercise asks for the angle from q₀.",
-        )
-    if abs(x - 2 * np.pi / 3) <= 1e-6:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda x: near(x, 2 * np.pi / 3, TYPED),
             "Not yet: 2π/3 = 2α is the whole way from q₀ to q₁; at t = 1/4 "
             "slerp has done a quarter of it.",
-        )
-    return CheckResult(
-        False,
+        ),
+    ]
+    return diagnose(
+        np.asarray(x),
+        mistakes,
         f"Not yet: {x:.6g} rad. Find α from cos α = q₀·q₁; the rotation "
         "from q₀ to slerp(t) is (cos tα, sin tα a), an angle of 2tα.",
     )

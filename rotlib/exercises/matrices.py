@@ -22,7 +22,20 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..matrices import is_rotation_matrix, rot_x, rot_y, rot_z
-from ._check import NO_ANSWER, CheckResult, checker, describe, not_an_answer, parse_numbers
+from ._check import (
+    CLOSE,
+    NO_ANSWER,
+    TYPED,
+    Answer,
+    CheckResult,
+    Mistake,
+    checker,
+    describe,
+    diagnose,
+    near,
+    not_an_answer,
+    parse_numbers,
+)
 
 __all__ = [
     "MATRICES_TO_CLASSIFY",
@@ -32,7 +45,6 @@ __all__ = [
     "check_x_to_y_y_to_z",
 ]
 
-_ATOL = 1e-9
 _AXIS_NAMES = ("x", "y", "z")
 
 
@@ -40,14 +52,10 @@ def _vec(a: np.ndarray) -> str:
     return "(" + ", ".join(f"{x:.3g}" for x in (a + 0.0)) + ")"  # + 0.0 turns -0 into 0
 
 
-def _as_matrix(answer: object, what: str) -> np.ndarray:
+def _as_matrix(answer: Answer, what: str) -> np.ndarray:
     """`answer` as a 3x3 float array (AnswerError for anything else)."""
     expected = "a 3x3 matrix of numbers (numpy array, nested list or SymPy Matrix)"
     return parse_numbers(answer, what, expected, shape=(3, 3))
-
-
-def _close(a: np.ndarray, b: np.ndarray) -> bool:
-    return bool(np.max(np.abs(a - b)) <= _ATOL)
 
 
 # --- exercise 1 -----------------------------------------------------------------------------------
@@ -57,7 +65,7 @@ _CYCLIC = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 
 
 @checker
-def check_x_to_y_y_to_z(answer: object) -> CheckResult:
+def check_x_to_y_y_to_z(answer: Answer) -> CheckResult:
     r"""Exercise 1: the rotation matrix R with :math:`R e_1 = e_2` and :math:`R e_2 = e_3`.
 
     The columns of R are the images of x, y, z, so the first two columns are e2 and e3; the
@@ -84,21 +92,21 @@ def check_x_to_y_y_to_z(answer: object) -> CheckResult:
         return NO_ANSWER
     a = _as_matrix(answer, "your matrix")
     R = _CYCLIC
-    if _close(a, R):
+    if near(a, R):
         return CheckResult(
             True,
             "Correct: the columns are R e1 = y, R e2 = z and R e3 = x "
             "(= y × z, so the frame is right-handed).",
         )
-    if _close(a, R.T):
+    if near(a, R.T):
         return CheckResult(
             False,
             "Not yet: this is the transpose R^T: you wrote the images of "
             "x, y, z as rows. With v_world = R v_body they are the columns; "
             "R^T turns y back into x.",
         )
-    wrong = [c for c in range(3) if not _close(a[:, c], R[:, c])]
-    if wrong == [2] and _close(a[:, 2], -R[:, 2]):
+    wrong = [c for c in range(3) if not near(a[:, c], R[:, c])]
+    if wrong == [2] and near(a[:, 2], -R[:, 2]):
         return CheckResult(
             False,
             "Not yet: columns 1 and 2 are right, but column 3 is -x: the "
@@ -123,7 +131,7 @@ def check_x_to_y_y_to_z(answer: object) -> CheckResult:
 
 
 @checker
-def check_world_x_then_world_z(answer: object) -> CheckResult:
+def check_world_x_then_world_z(answer: Answer) -> CheckResult:
     r"""Exercise 2: first 90° about the world x axis, then 90° about the world z axis.
 
     The rotation applied first stands on the right (it meets the vector first):
@@ -150,13 +158,13 @@ def check_world_x_then_world_z(answer: object) -> CheckResult:
     a = _as_matrix(answer, "your matrix")
     q = np.pi / 2
     right = rot_z(q) @ rot_x(q)
-    if _close(a, right):
+    if near(a, right):
         return CheckResult(
             True,
             "Correct: R = R_z(90°) R_x(90°); the first rotation, R_x, stands "
             "on the right, next to the vector.",
         )
-    if _close(a, rot_x(q) @ rot_z(q)):
+    if near(a, rot_x(q) @ rot_z(q)):
         return CheckResult(
             False,
             "Not yet: this is R_x(90°) R_z(90°), the other order. In "
@@ -164,24 +172,24 @@ def check_world_x_then_world_z(answer: object) -> CheckResult:
             "first. (Read with body axes, R_x R_z is 'first x, then z about "
             "the turned frame's z', not the world's.) Swap the factors.",
         )
-    if _close(a, right.T):
+    if near(a, right.T):
         return CheckResult(
             False,
             "Not yet: this is the inverse (transpose) of the rotation asked "
             "for: it undoes 'x then z'. Use +90° and the right order.",
         )
     for name, M in (("R_x(90°) alone", rot_x(q)), ("R_z(90°) alone", rot_z(q))):
-        if _close(a, M):
+        if near(a, M):
             return CheckResult(
                 False, f"Not yet: this is {name}; the answer is a product of two rotations."
             )
-    if _close(a, rot_z(90.0) @ rot_x(90.0)) or _close(a, rot_x(90.0) @ rot_z(90.0)):
+    if near(a, rot_z(90.0) @ rot_x(90.0)) or near(a, rot_x(90.0) @ rot_z(90.0)):
         return CheckResult(
             False,
             "Not yet: the angles look like 90 radians, not 90 degrees: "
             "rotlib takes radians, use np.pi / 2.",
         )
-    if not is_rotation_matrix(a, atol=1e-6):
+    if not is_rotation_matrix(a):  # the library's one rotation test
         return CheckResult(
             False,
             "Not yet: this is not even a rotation matrix (R^T R ≠ I or "
@@ -216,7 +224,7 @@ _TRUTH = (False, True, False)
 
 
 @checker
-def check_which_are_rotations(answer: object) -> CheckResult:
+def check_which_are_rotations(answer: Answer) -> CheckResult:
     r"""Exercise 3: which of :data:`MATRICES_TO_CLASSIFY` are rotation matrices?
 
     A rotation matrix has :math:`R^T R = I` *and* :math:`\det R = +1`.
@@ -270,7 +278,7 @@ def check_which_are_rotations(answer: object) -> CheckResult:
 
 
 @checker
-def check_ry_quarter_turn_of_z(answer: object) -> CheckResult:
+def check_ry_quarter_turn_of_z(answer: Answer) -> CheckResult:
     r"""Prediction: where does :math:`R_y(+90°)` send :math:`z = e_3`?
 
     By the right-hand rule about y (the cycle x → y → z → x), a positive turn about y carries
@@ -308,53 +316,50 @@ def check_ry_quarter_turn_of_z(answer: object) -> CheckResult:
             "world coordinates of the image of z.",
         )
     right = np.array([1.0, 0.0, 0.0])
-    if _close(a, right):
+    if near(a, right):
         return CheckResult(
             True,
             "Correct: R_y(90°) z = x. About y the right-hand cycle is "
             "z → x (z × x = y), so a positive turn carries z towards +x.",
         )
-    if _close(a, -right):
-        return CheckResult(
-            False,
+    length = float(np.linalg.norm(a))
+    mistakes = [
+        Mistake(
+            lambda a: near(a, -right),
             "Not yet: -x is where R_y(-90°) sends z: a sign error, the "
             "usual one with R_y. Point the right thumb along +y: the "
             "fingers curl from z towards x (z × x = +y).",
-        )
-    if _close(a, [0.0, 0.0, 1.0]):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, [0.0, 0.0, 1.0]),
             "Not yet: z does not stay. Only vectors along the axis, y, are kept by a turn about y.",
-        )
-    if _close(a, [0.0, 0.0, -1.0]):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, [0.0, 0.0, -1.0]),
             "Not yet: -z is where a half turn (180°) about y sends z; a "
             "quarter turn goes half as far.",
-        )
-    if abs(a[1]) > 1e-6:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: abs(a[1]) > TYPED,
             "Not yet: your vector has a y component. A turn about y keeps "
             "the y component, which is 0 for z: the image lies in the "
             "zx plane.",
-        )
-    if np.max(np.abs(a - right)) < 0.02:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, right, CLOSE),
             "Close: your vector is x up to rounding. The image is exact "
             "here (cos 90° = 0, sin 90° = 1): give [1, 0, 0], or keep more "
             "digits.",
-        )
-    length = float(np.linalg.norm(a))
-    if abs(length - 1.0) > 1e-3:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: abs(length - 1.0) > CLOSE,
             f"Not yet: your vector has length {length:.3g}; a rotation "
             "keeps lengths, so the image of z is a unit vector.",
-        )
-    return CheckResult(
-        False,
+        ),
+    ]
+    return diagnose(
+        a,
+        mistakes,
         f"Not yet: {_vec(a)} is in the zx plane but at the wrong angle "
         "from z: a quarter turn moves z by 90°, onto an axis.",
     )

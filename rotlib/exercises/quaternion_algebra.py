@@ -14,8 +14,22 @@ numbers (a string such as ``"4,4,-6,4"``, three numbers, NaN) is told what is ex
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ._check import NO_ANSWER, CheckResult, as_numbers, checker, parse_numbers
+from ._check import (
+    ATOL,
+    CLOSE,
+    NO_ANSWER,
+    ROUNDING,
+    Answer,
+    CheckResult,
+    Mistake,
+    as_numbers,
+    checker,
+    diagnose,
+    near,
+    parse_numbers,
+)
 
 __all__ = [
     "check_commutator_direction",
@@ -23,13 +37,10 @@ __all__ = [
     "check_product_by_hand",
 ]
 
-_ATOL = 1e-9
-
-
 _QUATERNION = "four numbers (s, x, y, z) as a list or a rotlib.Quaternion"
 
 
-def _given(x: object, name: str) -> np.ndarray:
+def _given(x: ArrayLike, name: str) -> np.ndarray:
     """A quaternion of the exercise (rotlib.Quaternion, rotlib.sym.Quaternion or 4 numbers)."""
     q = as_numbers(x, name, _QUATERNION)
     if q.shape != (4,):
@@ -49,29 +60,22 @@ def _fmt(q: np.ndarray) -> str:
     return "(" + ", ".join(f"{c:.6g}" for c in q) + ")"
 
 
-def _answer_quaternion(answer: object) -> np.ndarray | CheckResult:
-    a = parse_numbers(answer, "your answer", _QUATERNION)
-    if a.shape == (3,):
-        return CheckResult(
-            False,
-            "A quaternion has four components (s, x, y, z); you gave "
-            "three. Did you forget the scalar part?",
-        )
-    if a.shape != (4,):
-        return CheckResult(False, f"Give one quaternion (s, x, y, z); yours has shape {a.shape}.")
-    return a
+_THREE = (
+    "A quaternion has four components (s, x, y, z); you gave three. Did you forget the scalar part?"
+)
 
 
-def _close(a: np.ndarray, b: np.ndarray, atol: float = _ATOL) -> bool:
-    return bool(np.abs(a - b).max() <= atol)
+def _answer_quaternion(answer: Answer) -> np.ndarray:
+    return parse_numbers(answer, "your answer", _QUATERNION, (4,), hints={(3,): _THREE})
 
 
 def _rounded(a: np.ndarray, b: np.ndarray) -> bool:
-    return bool(np.abs(a - b).max() <= 5e-3 * max(1.0, float(np.abs(b).max())))
+    """Rounded by hand: within CLOSE relative to the size of the answer (|q|² = 25 here)."""
+    return near(a, b, CLOSE * max(1.0, float(np.abs(b).max())))
 
 
 @checker
-def check_product_by_hand(answer: object, q: object, p: object) -> CheckResult:
+def check_product_by_hand(answer: Answer, q: ArrayLike, p: ArrayLike) -> CheckResult:
     r"""Check the product qp of two given quaternions, computed by hand.
 
     Parameters
@@ -104,48 +108,48 @@ def check_product_by_hand(answer: object, q: object, p: object) -> CheckResult:
     if answer is None:
         return NO_ANSWER
     a = _answer_quaternion(answer)
-    if isinstance(a, CheckResult):
-        return a
     right = _mul(qq, pp)
-    if _close(a, right):
+    if near(a, right):
         return CheckResult(True, f"Correct: q p = {_fmt(right)}.")
-    if _close(a, _mul(pp, qq)) and not _close(right, _mul(pp, qq)):
-        return CheckResult(
-            False,
+    mistakes = [
+        Mistake(
+            lambda a: near(a, _mul(pp, qq)) and not near(right, _mul(pp, qq)),
             "This is p q, the product in the other order: in q p the "
             "cross product is u × v (the left factor's vector first), and "
             "v × u = −u × v.",
-        )
-    if _close(a, _mul(qq, pp, cross_sign=0.0)):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, _mul(qq, pp, cross_sign=0.0)),
             "The cross product is missing: the vector part is "
             "s v + t u + u × v; the term u × v comes from ij = k, jk = i, ki = j.",
-        )
-    if _close(a, _mul(qq, pp, dot_sign=1.0)) or _close(a, _mul(pp, qq, dot_sign=1.0)):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: near(a, _mul(qq, pp, dot_sign=1.0)) or near(a, _mul(pp, qq, dot_sign=1.0)),
             "Check the sign of u·v: the scalar part is s t − u·v, with a "
             "minus from i² = j² = k² = −1.",
-        )
-    if _close(a, _mul(qq, pp, dot_sign=0.0)):
-        return CheckResult(False, "The scalar part is missing −u·v: it is s t − u·v.")
-    if _close(a, -right):
-        return CheckResult(False, "Every sign is flipped: you have −q p.")
-    if _rounded(a, right):
-        return CheckResult(False, "Close: round to more digits (or compute with fractions).")
-    wrong = [n for n in range(4) if abs(a[n] - right[n]) > _ATOL]
+        ),
+        Mistake(
+            lambda a: near(a, _mul(qq, pp, dot_sign=0.0)),
+            "The scalar part is missing −u·v: it is s t − u·v.",
+        ),
+        Mistake(lambda a: near(a, -right), "Every sign is flipped: you have −q p."),
+        Mistake(
+            lambda a: _rounded(a, right), "Close: round to more digits (or compute with fractions)."
+        ),
+    ]
+    wrong = [n for n in range(4) if abs(a[n] - right[n]) > ATOL]
     names = ", ".join(("s", "x", "y", "z")[n] for n in wrong)
     part = "the scalar part s t − u·v" if wrong == [0] else "the components " + names
-    return CheckResult(
-        False,
+    return diagnose(
+        a,
+        mistakes,
         f"Not yet: {part} differ(s) from q p. Write q = (s, u), "
         "p = (t, v) and use q p = (s t − u·v, s v + t u + u × v).",
     )
 
 
 @checker
-def check_inverse_by_hand(answer: object, q: object) -> CheckResult:
+def check_inverse_by_hand(answer: Answer, q: ArrayLike) -> CheckResult:
     r"""Check the inverse :math:`q^{-1}` of a given quaternion, computed by hand.
 
     Parameters
@@ -181,52 +185,47 @@ def check_inverse_by_hand(answer: object, q: object) -> CheckResult:
     if answer is None:
         return NO_ANSWER
     a = _answer_quaternion(answer)
-    if isinstance(a, CheckResult):
-        return a
     conj = qq * np.array([1.0, -1.0, -1.0, -1.0])
     right = conj / n2
-    if _close(a, right):
+    if near(a, right):
         return CheckResult(True, f"Correct: q⁻¹ = {_fmt(right)}, and q q⁻¹ = q⁻¹ q = (1, 0).")
-    if _close(a, conj) and abs(n2 - 1.0) > 1e-12:
-        return CheckResult(
-            False,
-            f"This is the conjugate q*: q q* = (|q|², 0) = ({n2:.6g}, 0), "
-            "not (1, 0). Divide by |q|² (q⁻¹ = q* only when |q| = 1).",
-        )
-    if _close(a, conj / np.sqrt(n2)):
-        return CheckResult(
-            False,
-            "You divided by |q|; divide by |q|² = s² + u·u (then q q⁻¹ = (|q|², 0)/|q|² = (1, 0)).",
-        )
-    if _close(a, qq / n2):
-        return CheckResult(
-            False,
-            "The vector part must change sign: q⁻¹ = q*/|q|² with the conjugate q* = (s, −u).",
-        )
-    if _close(a, -right):
-        return CheckResult(
-            False,
-            "You negated the scalar part instead of the vector part (you "
-            "have −q⁻¹): the conjugate keeps the scalar part, q* = (s, −u).",
-        )
     with np.errstate(divide="ignore"):
         recip = np.where(qq != 0, 1.0 / np.where(qq != 0, qq, 1.0), np.inf)
-    if np.all(np.isfinite(recip)) and _close(a, recip):
-        return CheckResult(
-            False,
+    mistakes = [
+        Mistake(
+            lambda a: near(a, conj) and abs(n2 - 1.0) > ROUNDING,
+            f"This is the conjugate q*: q q* = (|q|², 0) = ({n2:.6g}, 0), "
+            "not (1, 0). Divide by |q|² (q⁻¹ = q* only when |q| = 1).",
+        ),
+        Mistake(
+            lambda a: near(a, conj / np.sqrt(n2)),
+            "You divided by |q|; divide by |q|² = s² + u·u (then q q⁻¹ = (|q|², 0)/|q|² = (1, 0)).",
+        ),
+        Mistake(
+            lambda a: near(a, qq / n2),
+            "The vector part must change sign: q⁻¹ = q*/|q|² with the conjugate q* = (s, −u).",
+        ),
+        Mistake(
+            lambda a: near(a, -right),
+            "You negated the scalar part instead of the vector part (you "
+            "have −q⁻¹): the conjugate keeps the scalar part, q* = (s, −u).",
+        ),
+        Mistake(
+            lambda a: bool(np.all(np.isfinite(recip))) and near(a, recip),
             "A quaternion is not inverted component by component: "
             "q⁻¹ = q*/|q|², so that q q⁻¹ = (1, 0).",
-        )
-    if _rounded(a, right):
-        return CheckResult(False, "Close: round to more digits (or use fractions).")
-    return CheckResult(
-        False,
+        ),
+        Mistake(lambda a: _rounded(a, right), "Close: round to more digits (or use fractions)."),
+    ]
+    return diagnose(
+        a,
+        mistakes,
         f"Not yet: q times your answer is {_fmt(_mul(qq, a))}, not (1, 0). Use q⁻¹ = q*/|q|².",
     )
 
 
 @checker
-def check_commutator_direction(answer: object, q: object, p: object) -> CheckResult:
+def check_commutator_direction(answer: Answer, q: ArrayLike, p: ArrayLike) -> CheckResult:
     r"""Check a *prediction*: which way does the vector part of :math:`qp - pq` point?
 
     Parameters
@@ -273,8 +272,8 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
     u, v = qq[1:], pp[1:]
     w = 2.0 * np.cross(u, v)
     nw, na = float(np.linalg.norm(w)), float(np.linalg.norm(a))
-    if nw <= _ATOL:
-        if na <= _ATOL:
+    if nw <= ATOL:
+        if na <= ATOL:
             return CheckResult(
                 True,
                 "Correct: here u × v = 0 (parallel vector parts), so these "
@@ -285,7 +284,7 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
             "Here the vector parts are parallel, u × v = 0, so qp = pq "
             "and the difference is 0: answer [0, 0, 0].",
         )
-    if na <= _ATOL:
+    if na <= ATOL:
         return CheckResult(
             False,
             "qp − pq is not 0 here: only addition is commutative. The "
@@ -293,9 +292,9 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
         )
     cos = float(a @ w) / (na * nw)
     direction = "(" + ", ".join(f"{c:.6g}" for c in w / nw) + ")"
-    if cos > 1 - 1e-9:
+    if cos > 1 - ATOL:
         return CheckResult(True, f"Correct: qp − pq = (0, 2 u × v) points along {direction}.")
-    if cos < -1 + 1e-9:
+    if cos < -1 + ATOL:
         return CheckResult(
             False,
             "Opposite: that is pq − qp, or v × u in place of u × v. In "
@@ -303,7 +302,7 @@ def check_commutator_direction(answer: object, q: object, p: object) -> CheckRes
         )
     for vec, name in ((u, "u"), (v, "v"), (u + v, "u + v")):
         nv = float(np.linalg.norm(vec))
-        if nv > _ATOL and abs(float(a @ vec)) / (na * nv) > 1 - 1e-9:
+        if nv > ATOL and abs(float(a @ vec)) / (na * nv) > 1 - ATOL:
             return CheckResult(
                 False,
                 f"That is along {name}. The terms s v and t u are the same "

@@ -12,9 +12,22 @@ the answer is not numbers of the asked shape (a string, NaN, three numbers for a
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..quaternion import Quaternion
-from ._check import NO_ANSWER, CheckResult, as_numbers, checker, parse_numbers
+from ._check import (
+    CLOSE,
+    NO_ANSWER,
+    Answer,
+    CheckResult,
+    Mistake,
+    as_numbers,
+    checker,
+    diagnose,
+    near,
+    near_pm,
+    parse_numbers,
+)
 
 __all__ = [
     "check_composed_quaternion",
@@ -22,21 +35,10 @@ __all__ = [
     "check_quaternion_turns_x",
 ]
 
-_ATOL = 1e-9
-_CLOSE = 1e-3  # "close: round to more digits"
 
-
-def _array(x: object, what: str, shape: tuple[int, ...]) -> np.ndarray:
+def _array(x: ArrayLike, what: str, shape: tuple[int, ...]) -> np.ndarray:
     """An argument of the exercise as a float array; TypeError when it is not numbers at all."""
     return as_numbers(x, what, f"numbers (a list or array of shape {shape})")
-
-
-def _near(a: np.ndarray, b: np.ndarray, tol: float = _ATOL) -> bool:
-    return bool(np.abs(a - b).max() <= tol)
-
-
-def _near_pm(a: np.ndarray, b: np.ndarray, tol: float = _ATOL) -> bool:
-    return _near(a, b, tol) or _near(a, -b, tol)
 
 
 def _describe(q: np.ndarray) -> str:
@@ -45,13 +47,13 @@ def _describe(q: np.ndarray) -> str:
     ang = float(np.degrees(angle))
     if ang > 180.0:  # the same rotation, the short way round
         ang, axis = 360.0 - ang, -axis
-    if ang < 1e-6:
+    if ang < 1e-6:  # degrees: what the message would print as 0°
         return "the identity (no rotation)"
     ax = ", ".join(f"{c:.3g}" for c in axis)
     return f"the rotation by {ang:.4g}° about ({ax})"
 
 
-def _quaternion_answer(answer: object) -> np.ndarray | CheckResult:
+def _quaternion_answer(answer: Answer) -> np.ndarray | CheckResult:
     q = parse_numbers(answer, "your quaternion", "four numbers (s, x, y, z), e.g. as a list", (4,))
     if not q.any():
         return CheckResult(
@@ -61,7 +63,7 @@ def _quaternion_answer(answer: object) -> np.ndarray | CheckResult:
 
 
 @checker
-def check_quaternion_turns_x(answer: object, alpha: float = np.pi / 4) -> CheckResult:
+def check_quaternion_turns_x(answer: Answer, alpha: float = np.pi / 4) -> CheckResult:
     r"""Check a prediction: the image of x under :math:`q = (\cos\alpha, \sin\alpha\,z)`.
 
     Parameters
@@ -94,63 +96,60 @@ def check_quaternion_turns_x(answer: object, alpha: float = np.pi / 4) -> CheckR
     def turned(phi: float) -> np.ndarray:
         return np.array([np.cos(phi), np.sin(phi), 0.0])
 
-    if _near(w, turned(2 * al)):
+    if near(w, turned(2 * al)):
         return CheckResult(
             True,
             f"Correct: q = (cos {deg_a:.4g}°, sin {deg_a:.4g}° z) turns x by "
             f"2α = {deg_2a:.4g}° about z"
-            + (", to y." if _near(turned(2 * al), np.array([0.0, 1.0, 0.0])) else "."),
+            + (", to y." if near(turned(2 * al), np.array([0.0, 1.0, 0.0])) else "."),
         )
-    if _near(w, turned(2 * al), _CLOSE):
-        return CheckResult(
-            False,
+    n = float(np.linalg.norm(w))
+    phi = float(np.degrees(np.arctan2(w[1], w[0])))
+    mistakes = [
+        Mistake(
+            lambda w: near(w, turned(2 * al), CLOSE),
             "Close, but not exact: round to more digits (or type the "
             "exact values, e.g. np.cos(np.pi / 2)).",
-        )
-    if _near(w, turned(al), _CLOSE):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda w: near(w, turned(al), CLOSE),
             f"Not yet: that is x turned by α = {deg_a:.4g}°. The "
             "quaternion (cos α, sin α a) turns by 2α: qpq* multiplies by q "
             "twice, once on each side (the slide's θ = 2α).",
-        )
-    if _near(w, turned(-2 * al), _CLOSE):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda w: near(w, turned(-2 * al), CLOSE),
             f"Not yet: the angle is right ({deg_2a:.4g}°) but the turn "
             "goes the wrong way (about −z). Right-hand rule: thumb along +z, "
             "fingers turn x towards y (z × x = y).",
-        )
-    if _near(w, turned(-al), _CLOSE):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda w: near(w, turned(-al), CLOSE),
             f"Not yet: that is x turned by α = {deg_a:.4g}° the wrong "
             "way. Two slips: the angle of the rotation is 2α, and it turns x "
             "towards +y (right-hand rule about +z).",
-        )
-    n = float(np.linalg.norm(w))
-    if abs(n - 1.0) > _CLOSE:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda w: abs(n - 1.0) > CLOSE,
             f"Not yet: your vector has length {n:.4g}, but a rotation "
             "keeps lengths: |R_q(x)| = |x| = 1.",
-        )
-    if abs(w[2]) > _CLOSE:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda w: abs(w[2]) > CLOSE,
             "Not yet: a rotation about z keeps the z coordinate; x has "
             "none, so neither has its image.",
-        )
-    phi = float(np.degrees(np.arctan2(w[1], w[0])))
-    return CheckResult(
-        False,
+        ),
+    ]
+    return diagnose(
+        w,
+        mistakes,
         f"Not yet: your vector is x turned by {phi:.4g}° about z; "
         f"q = (cos α, sin α z) with α = {deg_a:.4g}° turns it by 2α.",
     )
 
 
 @checker
-def check_quaternion_from_axis_angle(answer: object, axis: object, angle: float) -> CheckResult:
+def check_quaternion_from_axis_angle(answer: Answer, axis: ArrayLike, angle: float) -> CheckResult:
     r"""Check the quaternion of R(θ, a), which is :math:`(\cos\frac\theta2, \sin\frac\theta2\,a)`.
 
     Parameters
@@ -193,71 +192,69 @@ def check_quaternion_from_axis_angle(answer: object, axis: object, angle: float)
         return np.concatenate([[np.cos(half)], np.sin(half) * vec])
 
     exact = quat(th / 2, a)
-    if _near(q, exact):
+    if near(q, exact):
         return CheckResult(
             True,
             "Correct: q = (cos θ/2, sin θ/2 a) with the unit axis a. (−q is the same rotation.)",
         )
-    if _near(q, -exact):
+    if near(q, -exact):
         return CheckResult(
             True,
             "Correct: this is −(cos θ/2, sin θ/2 a), which is the same "
             "rotation as q (R_−q = R_q, the double cover). The usual choice is "
             "the one with s ≥ 0.",
         )
-    if _near_pm(q, exact, _CLOSE):
-        return CheckResult(
-            False,
+    deg = np.degrees(th)
+    n = float(np.linalg.norm(q))
+    mistakes = [
+        Mistake(
+            lambda q: near_pm(q, exact, CLOSE),
             "Close, but not exact: round to more digits (or type exact "
             "values such as np.cos(np.pi / 3), np.sqrt(3) / 2).",
-        )
-    if _near_pm(q, quat(th, a), _CLOSE):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda q: near_pm(q, quat(th, a), CLOSE),
             "Not yet: you used the full angle θ. The quaternion takes the "
             "half angle: q = (cos θ/2, sin θ/2 a), because qpq* turns by 2α.",
-        )
-    if _near_pm(q, quat(th / 2, raw), _CLOSE) and not np.isclose(np.linalg.norm(raw), 1.0):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda q: (
+                near_pm(q, quat(th / 2, raw), CLOSE) and not np.isclose(np.linalg.norm(raw), 1.0)
+            ),
             f"Not yet: the axis must be a unit vector; yours has length "
             f"{np.linalg.norm(raw):.4g}, so |q| ≠ 1. Divide the axis by its "
             "length first.",
-        )
-    deg = np.degrees(th)
-    if _near_pm(q, quat(deg / 2, a), _CLOSE):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda q: near_pm(q, quat(deg / 2, a), CLOSE),
             f"Not yet: you took {deg:.4g} (degrees) as radians. numpy's "
             f"cos and sin want radians: θ/2 = {th / 2:.6g} rad.",
-        )
-    if _near_pm(q, quat(-th / 2, a), _CLOSE):
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda q: near_pm(q, quat(-th / 2, a), CLOSE),
             "Not yet: this is (cos θ/2, −sin θ/2 a) = q*, the rotation by "
             "−θ: the right axis, the wrong way round.",
-        )
-    if _near_pm(q[[3, 0, 1, 2]], exact, _CLOSE):  # (x, y, z, s) read back as (s, x, y, z)
-        return CheckResult(
-            False,
+        ),
+        Mistake(  # (x, y, z, s) read back as (s, x, y, z)
+            lambda q: near_pm(q[[3, 0, 1, 2]], exact, CLOSE),
             "Not yet: you wrote the scalar part last. The course writes "
             "q = (s, x, y, z), scalar first, as the lecture's q = (s, u).",
-        )
-    n = float(np.linalg.norm(q))
-    if abs(n - 1.0) > _CLOSE:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda q: abs(n - 1.0) > CLOSE,
             f"Not yet: |q| = {n:.4g}; the quaternion of a rotation is a "
             "unit quaternion (cos² θ/2 + sin² θ/2 |a|² = 1).",
-        )
-    return CheckResult(
-        False,
+        ),
+    ]
+    return diagnose(
+        q,
+        mistakes,
         f"Not yet: your quaternion is {_describe(q)}; the exercise asks for {_describe(exact)}.",
     )
 
 
 @checker
-def check_composed_quaternion(answer: object, first: object, then: object) -> CheckResult:
+def check_composed_quaternion(answer: Answer, first: ArrayLike, then: ArrayLike) -> CheckResult:
     r"""Check one quaternion for "rotate by `first` (q), then by `then` (q')": it is q'q.
 
     Parameters
@@ -292,38 +289,38 @@ def check_composed_quaternion(answer: object, first: object, then: object) -> Ch
         return p
     right = (Quaternion(*q2) * Quaternion(*q1)).array
     reversed_ = (Quaternion(*q1) * Quaternion(*q2)).array
-    if _near(p, right):
+    if near(p, right):
         return CheckResult(
             True,
             "Correct: R_q'(R_q(p)) = R_q'q(p): the quaternion applied "
             "first stands on the right, as with matrices.",
         )
-    if _near(p, -right):
+    if near(p, -right):
         return CheckResult(
             True, "Correct: this is −q'q, the same rotation as q'q (the double cover)."
         )
-    if _near_pm(p, right, _CLOSE):
-        return CheckResult(False, "Close, but not exact: round to more digits.")
-    if _near_pm(p, reversed_, _CLOSE):
-        return CheckResult(
-            False,
+    total = q1 + q2
+    n = float(np.linalg.norm(p))
+    mistakes = [
+        Mistake(lambda p: near_pm(p, right, CLOSE), "Close, but not exact: round to more digits."),
+        Mistake(
+            lambda p: near_pm(p, reversed_, CLOSE),
             "Not yet: this is qq', the product in the reversed order: "
             "it applies q' first. R_q'(R_q(p)) = q'(qpq*)q'* = (q'q)p(q'q)*, "
             "so the one applied first stands on the right.",
-        )
-    total = q1 + q2
-    if _near_pm(p, total, _CLOSE) or _near_pm(p, total / np.linalg.norm(total), _CLOSE):
-        return CheckResult(
-            False, "Not yet: rotations compose by the product, not the sum of quaternions."
-        )
-    n = float(np.linalg.norm(p))
-    if abs(n - 1.0) > _CLOSE:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda p: near_pm(p, total, CLOSE) or near_pm(p, total / np.linalg.norm(total), CLOSE),
+            "Not yet: rotations compose by the product, not the sum of quaternions.",
+        ),
+        Mistake(
+            lambda p: abs(n - 1.0) > CLOSE,
             f"Not yet: |q| = {n:.4g}; a product of unit quaternions is a "
             "unit quaternion (|q'q| = |q'| |q| = 1).",
-        )
-    return CheckResult(
-        False,
+        ),
+    ]
+    return diagnose(
+        p,
+        mistakes,
         f"Not yet: your quaternion is {_describe(p)}; first q, then q' is {_describe(right)}.",
     )

@@ -15,7 +15,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from ._check import NO_ANSWER, CheckResult, checker, describe, not_an_answer
+from ._check import NO_ANSWER, Answer, CheckResult, checker, describe, not_an_answer
 
 __all__ = [
     "COMPOSITION_CHOICES",
@@ -48,7 +48,7 @@ _COUNTS = (
 
 
 @checker
-def check_composition_prediction(answer: object) -> CheckResult:
+def check_composition_prediction(answer: Answer) -> CheckResult:
     """Check the prediction: which needs more multiplications to compose two rotations?
 
     Parameters
@@ -93,7 +93,7 @@ def check_composition_prediction(answer: object) -> CheckResult:
     return CheckResult(False, "Not the same: " + _COUNTS)
 
 
-def _int_answer(answer: object) -> int:
+def _int_answer(answer: Answer) -> int:
     expected = "a number of bytes (an int such as 123_456)"
     if isinstance(answer, bool) or isinstance(answer, str) or not isinstance(answer, Real):
         raise not_an_answer(expected, answer)
@@ -103,7 +103,7 @@ def _int_answer(answer: object) -> int:
 
 
 @checker
-def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
+def check_quaternion_batch_bytes(answer: Answer, n: int = 10**6) -> CheckResult:
     """Check the number of bytes a batch of `n` rotlib quaternions takes (float64, 4 per rotation).
 
     Parameters
@@ -164,6 +164,8 @@ def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
         (right / 10**6, "That is megabytes (10⁶ bytes); the question asks for bytes."),
         (right / 2**20, "That is mebibytes (2²⁰ bytes); the question asks for bytes."),
     ]
+    # relative tolerances, for counts of bytes: 30.5 for 30.52 MiB is still "mebibytes"; an
+    # answer within 5 % is a right count with a slip in the arithmetic
     found = [msg for value, msg in diagnoses if np.isclose(a, value, rtol=1e-3, atol=0)]
     if found:  # 32 is both one quaternion's bytes and, for n = 10**6, the batch in megabytes
         return CheckResult(False, "Not yet. " + " Or: ".join(found))
@@ -177,7 +179,7 @@ def check_quaternion_batch_bytes(answer: object, n: int = 10**6) -> CheckResult:
 
 
 @checker
-def check_hinge_trig_calls(answer: object) -> CheckResult:
+def check_hinge_trig_calls(answer: Answer) -> CheckResult:
     """Check the trig calls per frame for a hinge stored as (θ, a), a fixed: (direct, via q).
 
     Parameters
@@ -206,7 +208,8 @@ def check_hinge_trig_calls(answer: object) -> CheckResult:
     if not isinstance(answer, (tuple, list)) or len(answer) != 2:
         raise not_an_answer(expected, answer)
     for x in answer:
-        if isinstance(x, bool) or not isinstance(x, Real):
+        finite = isinstance(x, Integral) or (isinstance(x, Real) and np.isfinite(x))
+        if isinstance(x, bool) or not finite:
             raise not_an_answer(expected, answer, f"a count that is {describe(x)}")
     direct, via_q = answer
     if (direct, via_q) == (2, 2):

@@ -22,15 +22,23 @@ from __future__ import annotations
 from itertools import permutations, product
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate as v
 from .._conventions import AXES, parse_sequence
 from ..euler import euler_to_matrix
 from ..matrices import rot_axis
 from ._check import (
+    ATOL,
+    CLOSE,
     NO_ANSWER,
+    ROUNDING,
+    TYPED,
+    Answer,
     CheckResult,
+    Mistake,
     checker,
+    diagnose,
     finite_expression,
     not_an_answer,
     parse_numbers,
@@ -45,7 +53,6 @@ __all__ = [
 ]
 
 _YPR_NAMES = ("psi", "theta", "phi")
-_CLOSE = 0.01  # a matrix this close to R: the angles are right but rounded by hand
 _LETTERS = {"psi": "ψ", "theta": "θ", "phi": "φ", "alpha": "α", "gamma": "γ"}
 
 
@@ -62,13 +69,13 @@ def _worst_entry(A: np.ndarray, B: np.ndarray) -> tuple[float, tuple[int, int]]:
 # --- exercise 1: yaw, pitch, roll of a matrix ----------------------------------------------------
 
 
-def _as_three_numbers(answer: object) -> np.ndarray:
+def _as_three_numbers(answer: Answer) -> np.ndarray:
     expected = "three angles (psi, theta, phi) in radians, e.g. a list or an array (no symbols)"
     return parse_numbers(answer, "your angles", expected, shape=(3,))
 
 
 @checker
-def check_yaw_pitch_roll(answer: object, R: object, atol: float = 1e-6) -> CheckResult:
+def check_yaw_pitch_roll(answer: Answer, R: ArrayLike, atol: float = TYPED) -> CheckResult:
     r"""Check yaw, pitch, roll :math:`(\psi, \theta, \varphi)` of the rotation matrix `R`.
 
     The answer is right when :math:`R_z(\psi) R_y(\theta) R_x(\varphi)` reproduces `R` within
@@ -121,7 +128,7 @@ def check_yaw_pitch_roll(answer: object, R: object, atol: float = 1e-6) -> Check
 
     psi, theta, phi = a
     if error(a, "ZYX") <= atol:
-        tol = 1e-9
+        tol = ATOL
         problems = []
         if not -np.pi / 2 - tol <= theta <= np.pi / 2 + tol:
             problems.append(
@@ -141,51 +148,48 @@ def check_yaw_pitch_roll(answer: object, R: object, atol: float = 1e-6) -> Check
             "Correct: R_z(ψ) R_y(θ) R_x(φ) with your angles is R, and the "
             "angles are in range (ψ, φ in [-π, π], θ in [-π/2, π/2]).",
         )
-    if error(a[::-1], "ZYX") <= atol:
-        return CheckResult(
-            False,
+    E = euler_to_matrix(a, "ZYX")
+    worst, (r, c) = _worst_entry(E, M)
+    mistakes = [
+        Mistake(
+            lambda a: error(a[::-1], "ZYX") <= atol,
             "Not yet: these are the right angles in the reversed order "
             "(roll φ, pitch θ, yaw ψ), i.e. the angles of the extrinsic "
             "sequence 'xyz'. Give them as (ψ, θ, φ) = (yaw, pitch, roll).",
-        )
-    if error(a, "zyx") <= atol:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: error(a, "zyx") <= atol,
             "Not yet: with your angles R = R_x(φ) R_y(θ) R_z(ψ), the "
             "extrinsic order 'zyx' (yaw about the fixed z first, then "
             "pitch about the fixed y, roll about the fixed x). Yaw, pitch, "
             "roll turn about the rotating axes: R = R_z(ψ) R_y(θ) R_x(φ), "
             "so ψ = atan2(R10, R00), θ = -asin(R20), φ = atan2(R21, R22).",
-        )
-    if error(a * np.array([1.0, -1.0, 1.0]), "ZYX") <= atol:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: error(a * np.array([1.0, -1.0, 1.0]), "ZYX") <= atol,
             "Not yet: the pitch has the wrong sign: R20 = -sin θ, so "
             "θ = -asin(R20) (or atan2(-R20, sqrt(R00² + R10²))).",
-        )
-    if error(np.deg2rad(a), "ZYX") <= atol:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: error(np.deg2rad(a), "ZYX") <= atol,
             "Not yet: your angles look like degrees; rotlib and the "
             "course use radians (np.deg2rad converts).",
-        )
-    if error(a, "ZYX", transpose=True) <= atol:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: error(a, "ZYX", transpose=True) <= atol,
             "Not yet: your angles are those of R^T = R^-1 (the inverse "
             "rotation): you read R_ij where the formula uses R_ji. "
             "ψ = atan2(R10, R00) is row 1, column 0.",
-        )
-    E = euler_to_matrix(a, "ZYX")
-    worst, (r, c) = _worst_entry(E, M)
-    if worst <= _CLOSE:
-        return CheckResult(
-            False,
+        ),
+        Mistake(
+            lambda a: worst <= CLOSE,
             f"Close: your angles reproduce R to within {worst:.1g}, but the checker wants "
             f"{atol:g}: round to more digits (or keep the unrounded values of the formulas).",
-        )
-    return CheckResult(
-        False,
+        ),
+    ]
+    return diagnose(
+        a,
+        mistakes,
         f"Not yet: R_z(ψ) R_y(θ) R_x(φ) with your angles differs from R by "
         f"up to {worst:.3g}, at entry ({r}, {c}) (you get {E[r, c]:.4f}, R "
         f"has {M[r, c]:.4f}). Read the angles off the matrix: "
@@ -235,7 +239,7 @@ def _product_name(order: tuple[int, ...], signs: tuple[int, ...]) -> str:
 
 
 @checker
-def check_yaw_pitch_roll_matrix(answer: object, samples: int = 5, seed: int = 0) -> CheckResult:
+def check_yaw_pitch_roll_matrix(answer: Answer, samples: int = 5, seed: int = 0) -> CheckResult:
     r"""Check a SymPy matrix for yaw ψ, pitch θ, roll φ: :math:`R_z(\psi) R_y(\theta) R_x(\varphi)`.
 
     The answer must be a 3x3 SymPy matrix in the symbols named ``psi``, ``theta``, ``phi``
@@ -294,7 +298,7 @@ def check_yaw_pitch_roll_matrix(answer: object, samples: int = 5, seed: int = 0)
 
     def matches(order, signs) -> bool:
         return all(
-            np.allclose(val, candidate(order, signs, p), atol=1e-9, rtol=0)
+            np.allclose(val, candidate(order, signs, p), atol=ATOL, rtol=0)
             for val, p in zip(values, points, strict=True)
         )
 
@@ -350,17 +354,17 @@ def check_yaw_pitch_roll_matrix(answer: object, samples: int = 5, seed: int = 0)
 # --- exercise 3: what a locked matrix depends on -------------------------------------------------
 
 
-def _half_pi_sign(beta: object) -> int:
+def _half_pi_sign(beta: float) -> int:
     b = float(beta)
     for sgn in (1, -1):
-        if abs(b - sgn * np.pi / 2) < 1e-12:
+        if abs(b - sgn * np.pi / 2) < ROUNDING:
             return sgn
     raise ValueError(f"beta must be pi/2 or -pi/2 (a Tait-Bryan lock), got {beta!r}")
 
 
 @checker
 def check_lock_combination(
-    answer: object, seq: str = "XYZ", beta: object = np.pi / 2, samples: int = 5, seed: int = 0
+    answer: Answer, seq: str = "XYZ", beta: float = np.pi / 2, samples: int = 5, seed: int = 0
 ) -> CheckResult:
     r"""Check c(α, γ) with :math:`R_i(\alpha) R_j(\beta) R_k(\gamma) = R_i(c) R_j(\beta)` at a lock.
 
@@ -425,7 +429,7 @@ def check_lock_combination(
             np.allclose(
                 rot_axis(i, c) @ rot_axis(j, beta_value),
                 euler_to_matrix([p[0], beta_value, p[1]], seq),
-                atol=1e-9,
+                atol=ATOL,
                 rtol=0,
             )
             for c, p in zip(c_values, points, strict=True)
@@ -471,7 +475,7 @@ _DIRECTIONS = ("up", "down")
 
 
 @checker
-def check_pitch_nose_direction(answer: object, pitch: float = 0.3) -> CheckResult:
+def check_pitch_nose_direction(answer: Answer, pitch: float = 0.3) -> CheckResult:
     r"""Check a prediction: does the pitch θ = `pitch` lift the nose of the aircraft or lower it?
 
     The aircraft has the body axes of notebook 03 (x the nose, y the left wing, z up) and starts

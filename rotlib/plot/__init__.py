@@ -12,12 +12,15 @@ tips, and the curves of one figure differ in line style or marker as well (the l
 both).
 """
 
-# Each module lists its figures in __all__; the package exports them all, so that a notebook
-# needs one import (``import rotlib.plot as rp``) and one short call per figure.
+# One module per notebook (matrices 01, euler 02 and its demonstrations, tait_bryan 03, ...,
+# representations 09), each with its figures and demonstrations in __all__; core holds the
+# building blocks and the private helpers they share, _explorer the widget and animation
+# machinery of the demonstrations (Explorer). The package exports every module's __all__, so
+# that a notebook needs one import (``import rotlib.plot as rp``) and one short call per figure.
 from . import (
+    _explorer,
     axis_angle,
     core,
-    demos,
     derivative,
     euler,
     interpolation,
@@ -27,9 +30,9 @@ from . import (
     representations,
     tait_bryan,
 )
+from ._explorer import *
 from .axis_angle import *
 from .core import *
-from .demos import *
 from .derivative import *
 from .euler import *
 from .interpolation import *
@@ -52,7 +55,7 @@ __all__ = [
         interpolation,
         derivative,
         representations,
-        demos,
+        _explorer,
     )
     for name in module.__all__
 ]

@@ -24,7 +24,7 @@ import numpy as np
 from .. import _validate as v
 from ..axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
 from ..interpolate import axis_angle_lerp, axis_angle_slerp
-from .core import PALETTE, draw_arc, draw_vector, plot_speed, set_equal_3d
+from .core import PALETTE, _sphere, draw_arc, draw_vector, plot_speed, set_equal_3d
 
 __all__ = [
     "RODRIGUES_COLORS",
@@ -292,11 +292,6 @@ def plot_interpolation_speeds(axis0, angle0, axis1, angle1, n: int = 201, ax=Non
     ax.set_ylim(0.0, 1.5 * top)  # room for the legend above the curves
     ax.legend(loc="upper right", fontsize=9)
     return ax, (t_mid, speeds)
-
-
-def _sphere(ax) -> None:
-    u, w = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
-    ax.plot_wireframe(np.cos(u) * np.sin(w), np.sin(u) * np.sin(w), np.cos(w), color="0.85", lw=0.5)
 
 
 def plot_axis_paths(axis0, angle0, axis1, angle1, n: int = 11, point=(0.0, 0.0, 1.0)):

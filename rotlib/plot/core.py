@@ -1,4 +1,9 @@
-"""Building blocks: 3-D axes, frames, vectors, arcs, speed plots."""
+"""Building blocks: 3-D axes, frames, vectors, arcs, speed plots; the palette; ``show``.
+
+The public blocks are listed in ``__all__``. At the end, the private helpers that more than one
+notebook's module draws with (the unit sphere, a frame's labels X_k Y_k Z_k, the bare panel of
+a demonstration and the dots at a frame's tips) are defined once, here.
+"""
 
 from __future__ import annotations
 
@@ -262,3 +267,43 @@ def show(alt: str, fig=None) -> None:
         raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
     display(fig, metadata={"image/png": {"alt": " ".join(alt.split())}})
     plt.close(fig)
+
+
+# --- private helpers shared by the notebooks' modules ---------------------------------------------
+
+
+def _sphere(ax, lim: float | None = None) -> None:
+    """The unit sphere as a light grey wireframe; with `lim`, equal axes from -lim to lim."""
+    u, w = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
+    ax.plot_wireframe(np.cos(u) * np.sin(w), np.sin(u) * np.sin(w), np.cos(w), color="0.85", lw=0.5)
+    if lim is not None:
+        set_equal_3d(ax, lim)
+
+
+def _frame_labels(k: int, intrinsic: bool = True) -> tuple[str, str, str]:
+    """X_k, Y_k, Z_k; the intermediate frames of an extrinsic sequence are primed (X'_1, X'_2),
+    since they are not the lecture's intrinsic X_1Y_1Z_1, X_2Y_2Z_2 (start and end are shared)."""
+    prime = "'" if not intrinsic and k in (1, 2) else ""
+    return tuple(f"${c}{prime}_{k}$" for c in "XYZ")  # type: ignore[return-value]
+
+
+def _bare_panel(ax, lim=1.05, elev=18, azim=-60, zoom=1.3, lift=0.0) -> None:
+    """Equal scale, a fixed view, no panes or ticks: the world frame drawn grey is the reference
+    (and a bare 3-D panel draws in about a third of the time); `zoom` fills the panel, `lift`
+    moves the box up (frames mostly point up). The panels of the demonstrations."""
+    set_equal_3d(ax, lim)
+    ax.set_zlim(-lim + lift, lim + lift)
+    ax.set_box_aspect((1, 1, 1), zoom=zoom)
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_axis_off()
+
+
+def _tips(ax, R: np.ndarray, gid: str) -> list:
+    """A dot at the tip of each axis of the frame R (gids ``<gid>-x``, ``-y``, ``-z``): the data of
+    a drawn frame, readable with ``get_data_3d``."""
+    out = []
+    for c in range(3):
+        (dot,) = ax.plot(*R[:, c : c + 1], "o", ms=3.5, color=AXIS_COLORS[c])
+        dot.set_gid(f"{gid}-{'xyz'[c]}")
+        out.append(dot)
+    return out

@@ -9,21 +9,39 @@ r"""Figures for notebook 07 (quaternion interpolation): lerp, nlerp, slerp and t
 * :func:`plot_body_axis_travel`: where the body's x axis travels on the unit sphere under each.
 * :func:`plot_scheme_frame_strip`: small multiples of an aircraft turning along two schemes.
 * :func:`plot_short_and_long_way`: slerp with and without the flip :math:`q_1 \to -q_1`.
+
+And the notebook's demonstration (the widget and animation machinery is in
+:mod:`rotlib.plot._explorer`): :func:`slerp_explorer`, a t slider over the frames of lerp,
+nlerp, slerp and notebook 04's axis-angle lerp and slerp at t, with a marker on each one's
+angular-speed curve (:func:`slerp_explorer_state`, :func:`draw_slerp_explorer`), and
+:func:`slerp_animation`, its kernel-free form.
 """
 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 
 from ..axis_angle import matrix_to_axis_angle
 from ..interpolate import axis_angle_lerp, axis_angle_slerp, lerp, nlerp, slerp
 from ..quaternion import Quaternion
-from .core import AXIS_COLORS, CURVE_STYLES, PALETTE, draw_frame, set_equal_3d
+from ._explorer import Explorer, _animation, _frame_count, _slider
+from .core import (
+    AXIS_COLORS,
+    CURVE_STYLES,
+    PALETTE,
+    _bare_panel,
+    _sphere,
+    _tips,
+    draw_frame,
+    set_equal_3d,
+)
 from .tait_bryan import draw_aircraft
 
 __all__ = [
     "INTERPOLATION_SCHEME_STYLES",
+    "draw_slerp_explorer",
     "interpolation_scheme_paths",
     "plot_body_axis_travel",
     "plot_lerp_chord",
@@ -31,6 +49,9 @@ __all__ = [
     "plot_scheme_speeds",
     "plot_short_and_long_way",
     "scheme_angular_speeds",
+    "slerp_animation",
+    "slerp_explorer",
+    "slerp_explorer_state",
 ]
 
 INTERPOLATION_SCHEME_STYLES = {
@@ -214,12 +235,6 @@ def _no_tick_labels(ax) -> None:
     ax.set_zticklabels([])
 
 
-def _sphere(ax, lim: float = 1.05) -> None:
-    u, w = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
-    ax.plot_wireframe(np.cos(u) * np.sin(w), np.sin(u) * np.sin(w), np.cos(w), color="0.85", lw=0.5)
-    set_equal_3d(ax, lim)
-
-
 def plot_body_axis_travel(
     q0: Quaternion,
     q1: Quaternion,
@@ -267,7 +282,7 @@ def plot_body_axis_travel(
     fine = interpolation_scheme_paths(q0, q1, np.linspace(0.0, 1.0, 161))
     fig = plt.figure(figsize=(6.4, 4.6), layout="constrained")
     ax = fig.add_subplot(projection="3d")
-    _sphere(ax)
+    _sphere(ax, 1.05)
     _no_tick_labels(ax)
     ax.view_init(elev=elev, azim=azim)
     drawn = {}
@@ -478,7 +493,7 @@ def plot_short_and_long_way(
         data[key] = {"tip": q.rotate(e), "turned": np.concatenate([[0.0], np.cumsum(steps)])}
     fig = plt.figure(figsize=(10.0, 4.3), layout="constrained")
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    _sphere(ax)
+    _sphere(ax, 1.05)
     _no_tick_labels(ax)
     ax.view_init(elev=elev, azim=azim)
     styles = {
@@ -511,3 +526,260 @@ def plot_short_and_long_way(
     ax2.legend(fontsize=9, loc="upper left")
     ax2.set_title("The long way turns by more than 180°", fontsize=10)
     return (ax, ax2), data
+
+
+# --- the slerp explorer ---------------------------------------------------------------------------
+
+SLERP_EXPLORER_SCHEMES = ("lerp", "nlerp", "slerp", "axis-angle lerp", "axis-angle slerp")
+_LERP_STYLE = {"color": PALETTE["vermillion"], "ls": ":", "marker": "v"}
+
+
+def _style(name: str) -> dict:
+    return _LERP_STYLE if name == "lerp" else INTERPOLATION_SCHEME_STYLES[name]
+
+
+def _scheme_quaternions(q0: Quaternion, q1: Quaternion, t: np.ndarray) -> dict:
+    """The five schemes at the parameters t; lerp normalised (the same rotation as the chord)."""
+    paths = interpolation_scheme_paths(q0, q1, t)
+    chord = lerp(q0, q1, t)
+    out = {"lerp": chord.normalized()}
+    out.update({name: paths[name] for name in SLERP_EXPLORER_SCHEMES[1:]})
+    return out
+
+
+def slerp_explorer_state(q0: Quaternion, q1: Quaternion, t: float, n: int = 101) -> dict:
+    r"""The numbers behind :func:`slerp_explorer`: the five schemes at t and their speeds.
+
+    Parameters
+    ----------
+    q0, q1 : Quaternion
+        Unit quaternions, one each.
+    t : float in [0, 1]
+    n : int
+        Samples of t for the angular-speed curves.
+
+    Returns
+    -------
+    dict
+        ``"t"``; ``"quaternions"`` and ``"matrices"``: scheme -> the rotation at t (lerp
+        normalised for drawing: :math:`(1-t)q_0 + tq_1` over its length, which does not flip
+        :math:`q_1` when :math:`q_0\cdot q_1 < 0`, unlike nlerp); ``"lerp_norm"``
+        :math:`|(1-t)q_0 + tq_1|`; ``"t_mid"`` (n - 1,) and ``"speeds"`` (scheme -> (n - 1,)),
+        the angular speeds by finite differences; ``"marker_speed"``: scheme -> the speed at t
+        (interpolated); ``"q0"``, ``"q1"``.
+
+    Examples
+    --------
+    >>> import numpy as np, rotlib as rl, rotlib.plot as rp
+    >>> q1 = rl.Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+    >>> s = rp.slerp_explorer_state(rl.Quaternion.identity(), q1, 0.5)
+    >>> round(float(s["marker_speed"]["slerp"]), 6), round(float(s["lerp_norm"]), 6)
+    (1.570796, 0.92388)
+    """
+    q0, q1 = _one_unit(q0, "q0"), _one_unit(q1, "q1")
+    tt = float(t)
+    if not 0.0 <= tt <= 1.0:
+        raise ValueError(f"t must be in [0, 1], got {t!r}")
+    at_t = _scheme_quaternions(q0, q1, np.array([tt]))
+    grid = np.linspace(0.0, 1.0, int(n))
+    paths = _scheme_quaternions(q0, q1, grid)
+    dt = grid[1] - grid[0]
+    t_mid = 0.5 * (grid[1:] + grid[:-1])
+    speeds = {name: q[1:].angle_to(q[:-1]) / dt for name, q in paths.items()}
+    return {
+        "t": tt,
+        "q0": q0,
+        "q1": q1,
+        "quaternions": {name: q[0] for name, q in at_t.items()},
+        "matrices": {name: q[0].to_matrix() for name, q in at_t.items()},
+        "lerp_norm": float(lerp(q0, q1, tt).norm()),
+        "t_mid": t_mid,
+        "speeds": speeds,
+        "marker_speed": {name: float(np.interp(tt, t_mid, w)) for name, w in speeds.items()},
+    }
+
+
+def draw_slerp_explorer(fig: Figure, state: dict) -> dict:
+    """Draw :func:`slerp_explorer_state`: one small 3-D panel per scheme, the speeds below.
+
+    Each panel shows the start and end frames faint, the aircraft and the frame at t bold (tip
+    dots gid ``<scheme>-x``, ``-y``, ``-z``). Below, the angular speed of each scheme over t,
+    a vertical line at t (gid ``t-line``) and a marker on each curve (gid ``marker-<scheme>``).
+
+    Returns
+    -------
+    dict
+        ``"state"``, ``"tips"`` (scheme -> three Line3D), ``"markers"`` (scheme -> Line2D),
+        ``"t_line"``, ``"axes"`` (the five 3-D Axes and the speed Axes).
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np, rotlib as rl, rotlib.plot as rp
+    >>> from matplotlib.figure import Figure
+    >>> q1 = rl.Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+    >>> s = rp.slerp_explorer_state(rl.Quaternion.identity(), q1, 0.25)
+    >>> sorted(rp.draw_slerp_explorer(Figure(), s)["markers"])[:2]
+    ['axis-angle lerp', 'axis-angle slerp']
+    """
+    names = SLERP_EXPLORER_SCHEMES
+    gs = fig.add_gridspec(
+        2,
+        len(names),
+        height_ratios=(1.3, 1.0),
+        left=0.085,
+        right=0.975,
+        bottom=0.11,
+        top=0.9,
+        hspace=0.3,
+        wspace=0.04,
+    )
+    R0 = state["q0"].to_matrix()
+    tips, axes3d = {}, []
+    for c, name in enumerate(names):
+        ax = fig.add_subplot(gs[0, c], projection="3d")
+        _bare_panel(ax, 0.85, elev=20, azim=-60, zoom=1.5)
+        R = state["matrices"][name]
+        draw_frame(ax, R0, labels=None, lw=1.0, alpha=0.35, linestyle="--")
+        draw_aircraft(ax, R, scale=0.55)
+        draw_frame(ax, R, scale=0.8, labels=None, lw=2.2)
+        tips[name] = _tips(ax, 0.8 * R, name)
+        title = name if name != "lerp" else f"lerp (normalised)\n|q| = {state['lerp_norm']:.2f}"
+        ax.set_title(title, fontsize=8.5, color=_style(name)["color"])
+        axes3d.append(ax)
+    ax_w = fig.add_subplot(gs[1, :])
+    markers = {}
+    for name in names:
+        st = _style(name)
+        ax_w.plot(state["t_mid"], state["speeds"][name], color=st["color"], ls=st["ls"], lw=2.0)
+    for name in names:
+        st = _style(name)
+        (m,) = ax_w.plot(
+            [state["t"]],
+            [state["marker_speed"][name]],
+            st["marker"],
+            color=st["color"],
+            ms=8,
+            mec="k",
+            label=name,
+        )
+        m.set_gid(f"marker-{name}")
+        markers[name] = m
+    t_line = ax_w.axvline(state["t"], color="0.4", lw=1.0)
+    t_line.set_gid("t-line")
+    ax_w.set_xlim(0.0, 1.0)
+    ax_w.set_ylim(0.0, 1.15 * max(w.max() for w in state["speeds"].values()))
+    ax_w.set_xlabel("t")
+    ax_w.set_ylabel("rad / unit t")
+    ax_w.grid(alpha=0.3)
+    ax_w.legend(fontsize=7.5, loc="lower center", ncol=5)
+    ax_w.set_title(
+        f"t = {state['t']:.2f}; above, dashed, the start $q_0$; below, the angular speeds",
+        fontsize=9,
+    )
+    return {
+        "state": state,
+        "tips": tips,
+        "markers": markers,
+        "t_line": t_line,
+        "axes": (*axes3d, ax_w),
+    }
+
+
+def _default_pair() -> tuple[Quaternion, Quaternion]:
+    """Notebook 07's two rotations: ZYX angles (10°, −20°, 20°) and (120°, 50°, −100°)."""
+    return (
+        Quaternion.from_euler(np.radians([10.0, -20.0, 20.0]), "ZYX"),
+        Quaternion.from_euler(np.radians([120.0, 50.0, -100.0]), "ZYX"),
+    )
+
+
+def slerp_explorer(q0: Quaternion | None = None, q1: Quaternion | None = None, t: float = 0.3):
+    r"""A t slider comparing lerp, nlerp, slerp and the axis-angle lerp and slerp of notebook 04.
+
+    Parameters
+    ----------
+    q0, q1 : Quaternion, optional
+        Default notebook 07's pair, ZYX angles (10°, −20°, 20°) and (120°, 50°, −100°).
+    t : float
+        The start value of the slider.
+
+    Returns
+    -------
+    Explorer
+        One control, ``t`` on [0, 1] in steps of 0.01; ``update(t=…)`` redraws with
+        :func:`draw_slerp_explorer`.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np, rotlib as rl, rotlib.plot as rp
+    >>> demo = rp.slerp_explorer()
+    >>> drawn = demo.update(t=0.5)
+    >>> q0, q1 = rp.interpolation._default_pair()
+    >>> bool(np.allclose(drawn["state"]["matrices"]["slerp"], rl.slerp(q0, q1, 0.5).to_matrix()))
+    True
+    """
+    import ipywidgets as widgets
+
+    if q0 is None or q1 is None:
+        d0, d1 = _default_pair()
+        q0 = d0 if q0 is None else q0
+        q1 = d1 if q1 is None else q1
+    q0, q1 = _one_unit(q0, "q0"), _one_unit(q1, "q1")
+    control = _slider(widgets, "t", t, 0.0, 1.0, 0.01, fmt=".2f")
+    control.layout.width = "60%"
+
+    def state(t):
+        return slerp_explorer_state(q0, q1, t)
+
+    alt = (
+        f"Explorer of five interpolations between two rotations at t = {control.value:.2f} (a t "
+        "slider in a live notebook): above, lerp (normalised), nlerp, slerp, axis-angle lerp and "
+        "axis-angle slerp each as an aircraft and its frame, the start frame dashed; below, each "
+        "one's angular speed against t, with a marker on every curve at the current t: slerp's "
+        "speed is constant, the others' vary."
+    )
+    return Explorer(
+        "slerp", {"t": control}, state, draw_slerp_explorer, figsize=(9.6, 4.2), alt=alt
+    )
+
+
+def slerp_animation(
+    q0: Quaternion | None = None,
+    q1: Quaternion | None = None,
+    n_frames: int = 13,
+    fps=3.0,
+    *,
+    alt=None,
+):
+    r"""The slerp explorer without a kernel: t from 0 to 1 in `n_frames` equal steps.
+
+    `alt` (keyword-only) is the text alternative; by default one written for this animation.
+
+    Returns
+    -------
+    IPython.display.HTML
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import rotlib.plot as rp
+    >>> 'data-frames="2"' in rp.slerp_animation(n_frames=2).data
+    True
+    """
+    if q0 is None or q1 is None:
+        d0, d1 = _default_pair()
+        q0 = d0 if q0 is None else q0
+        q1 = d1 if q1 is None else q1
+    n = _frame_count(n_frames)
+    states = [slerp_explorer_state(q0, q1, t) for t in np.linspace(0.0, 1.0, n)]
+    if alt is None:
+        alt = (
+            f"Five interpolations from q0 to q1 as t runs from 0 to 1 in {n} frames: above, lerp "
+            "(normalised), nlerp, slerp, axis-angle lerp and axis-angle slerp each as an aircraft "
+            "and its frame turning from the dashed start frame to the end; below, each one's "
+            "angular speed against t, with a marker on every curve moving with t: slerp's speed "
+            "is constant, the others' vary."
+        )
+    return _animation("slerp", states, draw_slerp_explorer, (8.0, 3.6), fps, alt=alt)

@@ -2,9 +2,10 @@ r"""Figures for the Tait-Bryan notebook (03): yaw, pitch, roll; the line of node
 
 The gimbal lock is drawn as a gimbal whose rings become coplanar (:func:`plot_gimbal_lock`,
 notebook 03). How close a pose is to it, the smallest singular value of notebook 02's gimbal
-map against the middle angle, is 02's material: :func:`gimbal_map` feeds the explorer's readout
-(:mod:`rotlib.plot.demos`), and :func:`plot_gimbal_singular_values` draws that curve (no
-notebook shows it at present).
+map against the middle angle, is 02's material: the map is mathematics, not a figure, and lives
+in :func:`rotlib.euler.gimbal_map` (exported here as ``rotlib.plot.gimbal_map`` too); it feeds
+the Euler explorer's readout (:mod:`rotlib.plot.euler`), and
+:func:`plot_gimbal_singular_values` draws that curve (no notebook shows it at present).
 
 Conventions as everywhere in rotlib: active rotations, column vectors, x / i red, y / j green,
 z / k blue. A Tait-Bryan sequence is an intrinsic string such as ``'ZYX'`` with angles
@@ -23,8 +24,9 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .. import _validate as v
 from .._conventions import AXES, parse_sequence
+from ..euler import gimbal_map
 from ..matrices import rot_axis
-from .core import AXIS_COLORS, PALETTE, draw_arc, draw_frame, set_equal_3d
+from .core import AXIS_COLORS, PALETTE, _frame_labels, draw_arc, draw_frame, set_equal_3d
 
 __all__ = [
     "aircraft_polygons",
@@ -67,10 +69,6 @@ def _partial_matrices(angles: object, axes: tuple[int, int, int]) -> list[np.nda
     for n in range(3):
         out.append(out[-1] @ rot_axis(axes[n], ang[n]))
     return out
-
-
-def _frame_labels(step: int) -> tuple[str, ...]:
-    return tuple(f"${c}_{step}$" for c in "XYZ")
 
 
 # --- the aircraft --------------------------------------------------------------------------------
@@ -423,46 +421,7 @@ def _bare(ax) -> None:
     ax.tick_params(length=0)
 
 
-# --- the gimbal map and its smallest singular value ----------------------------------------------
-
-
-def gimbal_map(angles, seq: str) -> np.ndarray:
-    r"""The gimbal map of notebook 02: the matrix whose columns are the three rotation axes.
-
-    For an intrinsic sequence *ijk* (proper Euler or Tait-Bryan) with angles
-    :math:`(\alpha, \beta, \gamma)` the columns are, in world coordinates, the first axis
-    :math:`e_i`, the second axis after the first turn :math:`R_i(\alpha) e_j`, and the third axis
-    after the first two turns :math:`R_i(\alpha) R_j(\beta) e_k`. Ring rates
-    :math:`(\dot\alpha, \dot\beta, \dot\gamma)` of a gimbal turn the body about
-    :math:`J (\dot\alpha, \dot\beta, \dot\gamma)^T`.
-
-    Parameters
-    ----------
-    angles : array_like, shape (..., 3)
-        :math:`(\alpha, \beta, \gamma)` in radians.
-    seq : str
-        An intrinsic (upper-case) sequence such as ``'ZYX'`` or ``'ZXZ'``.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotlib.plot import gimbal_map
-    >>> bool(np.allclose(gimbal_map([0.0, 0.0, 0.0], "ZYX"), [[0, 0, 1], [0, 1, 0], [1, 0, 0]]))
-    True
-    """
-    sq = parse_sequence(seq)
-    if not sq.intrinsic:
-        raise ValueError(f"gimbal_map needs an intrinsic (upper-case) sequence, got {seq!r}")
-    i, j, k = sq.axes
-    ang = np.asarray(v.as_euler_angles(angles), dtype=float)
-    R1 = rot_axis(i, ang[..., 0])
-    R12 = R1 @ rot_axis(j, ang[..., 1])
-    first = np.broadcast_to(_E[:, i], R1.shape[:-1])
-    return np.stack([first, R1[..., :, j], R12[..., :, k]], axis=-1)
+# --- the smallest singular value of the gimbal map ------------------------------------------------
 
 
 def plot_gimbal_singular_values(
