@@ -15,8 +15,10 @@ of the result, and checks that rotlib and the other library computed the same th
 
 The targets (the PASS/FAIL column; the script always exits with 0, it is a report):
 
-* rotlib at most as slow as scipy (ratio <= 1.0) for every operation scipy has;
-* compose within 4x numpy-quaternion's compiled loop;
+* rotlib ahead of scipy by a margin (ratio <= 0.7) for every operation scipy has, so that the
+  claim survives another CPU or a slow moment of the machine;
+* compose, rotate and slerp of N pairs at most as slow as numpy-quaternion's compiled loops
+  (ratio <= 1.0);
 * integrating sampled angular velocity (method "exp") at least 10x faster than a plain Python
   loop over the same steps (scipy has no counterpart);
 * rotlib's peak memory at most 3x the size of the result;
@@ -61,8 +63,10 @@ try:
 except ImportError:
     npq = None
 
-SCIPY_RATIO_MAX = 1.0
-NPQ_COMPOSE_RATIO_MAX = 4.0
+SCIPY_RATIO_MAX = 0.7
+NPQ_RATIO_MAX = 1.0
+NPQ_JUDGED = ("compose (q * p)", "rotate vectors", "slerp, N pairs at 1 t")
+"""The operations judged against numpy-quaternion (its other loops are slower than scipy's)."""
 LOOP_RATIO_MAX = 0.1
 MEMORY_RATIO_MAX = 3.0
 IMPORT_SECONDS_MAX = 0.3
@@ -70,6 +74,8 @@ SLOW_SECONDS = 5.0
 """A counterpart that takes longer than this once (numpy-quaternion's from_rotation_matrix) is
 not run again: its best time is its only time."""
 LIBRARIES = ("rotlib", "scipy", "npq", "loop")
+FINDINGS = ROOT / "benchmarks" / "findings.md"
+"""Where the time goes, measured per kernel (written by hand): appended to a full run's table."""
 
 
 @dataclass
@@ -201,7 +207,8 @@ def make_operations(n: int, steps: int, seed: int) -> list[Operation]:
             "slerp, N pairs at 1 t": lambda: slerp_ufunc(na, nb_short, t_one),
         }.items():
             by_name[name].npq = fn
-        by_name["compose (q * p)"].npq_ratio_max = NPQ_COMPOSE_RATIO_MAX
+        for name in NPQ_JUDGED:
+            by_name[name].npq_ratio_max = NPQ_RATIO_MAX
 
     # integrating sampled omega over `steps` steps: rotlib's scan against a plain Python loop
     times = np.linspace(0.0, 10.0, steps + 1)
@@ -345,10 +352,24 @@ def judged(n: int, steps: int) -> bool:
     return n >= FULL_N and steps >= FULL_STEPS
 
 
-def build_rows(ops: list[Operation], import_time: float, heavy: list[str], judge: bool = True):
+def _target(what: str, measured: float, limit: float, digits: int = 2) -> tuple[bool, str]:
+    """``(met, sentence)`` for one target: "rotlib/scipy = 0.52 <= 0.7" or "... = 1.14 > 0.7"."""
+    met = measured <= limit
+    return met, f"{what} = {measured:.{digits}f} {'<=' if met else '>'} {limit:g}"
+
+
+def build_rows(
+    ops: list[Operation],
+    import_time: float,
+    heavy: list[str],
+    judge: bool = True,
+    targets: list[tuple[bool, str]] | None = None,
+):
     """The table's rows (strings) and the failed targets, each as a readable sentence.
 
-    With ``judge=False`` (a run below full size) only the import target is judged.
+    With ``judge=False`` (a run below full size) only the import target is judged. A list given
+    as `targets` receives every judged target as ``(met, sentence)``, met or not, for the
+    summary.
     """
     rows, failures = [], []
     for op in ops:
@@ -356,30 +377,18 @@ def build_rows(ops: list[Operation], import_time: float, heavy: list[str], judge
         other = t.get("scipy", t.get("loop"))
         ratio = t["rotlib"] / other if other else None
         npq_ratio = t["rotlib"] / t["npq"] if "npq" in t else None
-        checks = []
+        checks = []  # (met, "measured <= target" or "measured > target")
         if "scipy" in t:
-            checks.append(
-                (ratio <= SCIPY_RATIO_MAX, f"rotlib/scipy = {ratio:.2f} > {SCIPY_RATIO_MAX}")
-            )
+            checks.append(_target("rotlib/scipy", ratio, SCIPY_RATIO_MAX))
         elif "loop" in t:
-            checks.append(
-                (ratio <= LOOP_RATIO_MAX, f"rotlib/loop = {ratio:.3f} > {LOOP_RATIO_MAX} (not 10x)")
-            )
+            checks.append(_target("rotlib/loop", ratio, LOOP_RATIO_MAX, digits=3))
         if op.npq_ratio_max is not None and npq_ratio is not None:
-            checks.append(
-                (
-                    npq_ratio <= op.npq_ratio_max,
-                    f"rotlib/numpy-quaternion = {npq_ratio:.2f} > {op.npq_ratio_max}",
-                )
-            )
-        checks.append(
-            (
-                op.peak_ratio <= MEMORY_RATIO_MAX,
-                f"peak memory = {op.peak_ratio:.2f} x output > {MEMORY_RATIO_MAX}",
-            )
-        )
+            checks.append(_target("rotlib/numpy-quaternion", npq_ratio, op.npq_ratio_max))
+        checks.append(_target("peak memory / output", op.peak_ratio, MEMORY_RATIO_MAX))
         failed = [msg for ok, msg in checks if not ok] if judge else []
         failures += [f"{op.name}: {msg}" for msg in failed]
+        if judge and targets is not None:
+            targets += [(ok, f"{op.name}: {msg}") for ok, msg in checks]
         rows.append(
             [
                 op.name,
@@ -398,6 +407,9 @@ def build_rows(ops: list[Operation], import_time: float, heavy: list[str], judge
     if heavy:
         failures.append(f"import rotlib: also loaded {', '.join(heavy)} (numpy only expected)")
     ok = import_time <= IMPORT_SECONDS_MAX and not heavy
+    if targets is not None:
+        met, sentence = _target("import rotlib (s)", import_time, IMPORT_SECONDS_MAX, digits=3)
+        targets.append((met and not heavy, sentence + ("" if not heavy else ", not numpy only")))
     loaded = "numpy only" if not heavy else "also " + ", ".join(heavy)
     rows.append(
         [
@@ -415,6 +427,52 @@ def build_rows(ops: list[Operation], import_time: float, heavy: list[str], judge
     return rows, failures
 
 
+def target_lines(targets: list[tuple[bool, str]]) -> list[str]:
+    """One line per judged target, with its measured value: what the summary stands on."""
+    return [f"- {'PASS' if met else 'FAIL'} {sentence}" for met, sentence in targets]
+
+
+def machine() -> str:
+    """The CPU model, core count and caches, and the numpy/scipy builds with their BLAS."""
+    model = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    parts = [f"CPU {model}, {os.cpu_count()} logical CPUs, {platform.machine()}"]
+    caches = []
+    for index in range(4):
+        base = Path(f"/sys/devices/system/cpu/cpu0/cache/index{index}")
+        try:
+            level = (base / "level").read_text().strip()
+            kind = (base / "type").read_text().strip()
+            size = (base / "size").read_text().strip()
+        except OSError:
+            continue
+        suffix = {"Data": "d", "Instruction": "i"}.get(kind, "")
+        caches.append(f"L{level}{suffix} {size}")
+    if caches:
+        parts.append("caches per core " + ", ".join(caches))
+    blas = _blas()
+    if blas:
+        parts.append(f"BLAS {blas}")
+    return "; ".join(parts)
+
+
+def _blas() -> str:
+    """numpy's BLAS (name and version), from numpy's build configuration."""
+    try:
+        config = np.show_config(mode="dicts")
+        info = config["Build Dependencies"]["blas"]
+        return f"{info.get('name', '?')} {info.get('version', '')}".strip()
+    except Exception:  # an old or unusual numpy build: say nothing
+        return ""
+
+
 def summary(failures: list[str], judge: bool = True) -> str:
     scope = (
         ""
@@ -429,7 +487,7 @@ def summary(failures: list[str], judge: bool = True) -> str:
     return f"Summary: {len(failures)} target(s) FAIL{scope}: " + "; ".join(failures) + "."
 
 
-def markdown(rows, args, failures, judge: bool = True) -> str:
+def markdown(rows, args, failures, judge: bool = True, targets=(), findings: str = "") -> str:
     def line(cells):
         return "| " + " | ".join(cells) + " |"
 
@@ -448,13 +506,16 @@ def markdown(rows, args, failures, judge: bool = True) -> str:
             f"`python benchmarks/bench.py --n {args.n} --repeat {args.repeat} "
             f"--steps {args.steps}`: N = {args.n}, integration over {args.steps} steps, "
             f"best of {args.repeat} interleaved runs, seed {args.seed}. "
-            f"{', '.join(versions)}; {platform.machine()}, {os.cpu_count()} CPUs.",
+            f"{', '.join(versions)}.",
+            "",
+            f"Machine: {machine()}.",
             "",
             line(HEADER),
             line(["---"] + ["---:"] * (len(HEADER) - 2) + [":---:"]),
             *(line(r) for r in rows),
             "",
-            "Targets: rotlib / scipy <= 1.0; compose rotlib / numpy-quaternion <= 4; integration "
+            f"Targets: rotlib / scipy <= {SCIPY_RATIO_MAX:g} for every operation; rotlib / "
+            f"numpy-quaternion <= {NPQ_RATIO_MAX:g} for {', '.join(NPQ_JUDGED)}; integration "
             "rotlib / Python loop <= 0.1 (the loop: `integrate_loop` in bench.py, the same steps "
             "on floats); rotlib's peak memory (tracemalloc, above what was allocated before the "
             "call) <= 3x its output; `import rotlib` <= 0.3 s in a fresh interpreter, numpy only. "
@@ -470,7 +531,9 @@ def markdown(rows, args, failures, judge: bool = True) -> str:
             f"takes more than {SLOW_SECONDS:g} s is timed once.",
             "",
             summary(failures, judge),
+            *([""] + target_lines(list(targets)) if targets else []),
             "",
+            *([findings.strip(), ""] if findings.strip() else []),
         ]
     )
 
@@ -504,13 +567,18 @@ def main(argv: list[str] | None = None) -> int:
     measure(ops, args.repeat)
     import_time, heavy = measure_import(args.repeat)
     judge = judged(args.n, args.steps)
-    rows, failures = build_rows(ops, import_time, heavy, judge)
+    targets: list[tuple[bool, str]] = []
+    rows, failures = build_rows(ops, import_time, heavy, judge, targets)
 
+    print(f"Machine: {machine()}")
     print_table(rows)
     print()
     print(summary(failures, judge))
+    print("\n".join(target_lines(targets)))
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(markdown(rows, args, failures, judge), encoding="utf-8")
+    findings = FINDINGS.read_text(encoding="utf-8") if FINDINGS.exists() else ""
+    text = markdown(rows, args, failures, judge, targets, findings if judge else "")
+    args.out.write_text(text, encoding="utf-8")
     print(f"written to {args.out}")
     return 0
 

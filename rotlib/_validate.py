@@ -124,6 +124,24 @@ def check_unit(norm: NDArray[np.float64], name: str, what: str = "quaternion") -
         )
 
 
+_UNIT_NORM2_INSIDE = ((1.0 - UNIT_ATOL) ** 2 * (1.0 + 1e-9), (1.0 + UNIT_ATOL) ** 2 * (1.0 - 1e-9))
+"""A range of |a|^2 safely inside the accepted norms (a margin of 1e-9 relative on each side).
+
+Rows in it pass without their norms being computed; a batch with any row outside it, NaN
+included, is judged by :func:`check_unit` itself, so the boundary is exactly that function's.
+"""
+
+
+def check_unit_rows(a: NDArray[np.float64], name: str, what: str = "quaternion") -> None:
+    """Apply :func:`check_unit` to the norms of the rows of `a` (along the last axis), fast.
+
+    One blocked pass over `a` when every row is safely unit; the norms themselves are computed
+    only when one is not.
+    """
+    if not kernels.norm2_within(a, *_UNIT_NORM2_INSIDE):
+        check_unit(kernels.norm(a), name, what)
+
+
 def rotation_errors(R: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Compute, per matrix, the largest entry of ``|R.T @ R - I|`` and the determinant."""
     return kernels.rotation_errors(R)

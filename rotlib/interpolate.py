@@ -35,7 +35,7 @@ def _as_quaternion_array(q: Quaternion, name: str) -> NDArray[np.float64]:
 
 def _unit_quaternions(q: Quaternion, name: str) -> NDArray[np.float64]:
     a = _as_quaternion_array(q, name)
-    v.check_unit(kernels.norm(a), name)
+    v.check_unit_rows(a, name)
     return a
 
 
@@ -178,9 +178,10 @@ def slerp(q0: Quaternion, q1: Quaternion, t: ArrayLike, shortest: bool = True) -
     .. math:: \operatorname{slerp}(q_0, q_1, t) = \frac{\sin(1-t)\Omega}{\sin\Omega}q_0
               + \frac{\sin t\Omega}{\sin\Omega}q_1, \qquad \cos\Omega = q_0\cdot q_1
 
-    Ω is computed as :math:`2\operatorname{atan2}(|q_1 - q_0|, |q_1 + q_0|)` and the weights
-    with ``sinc``, so equal and nearly equal endpoints are exact (the weights tend to 1 - t, t),
-    and antipodal ones (only with ``shortest=False``) follow a fixed perpendicular great circle.
+    Ω/2 is computed as :math:`\arctan(|q_1 - q_0| / |q_1 + q_0|)` and the weights from
+    :math:`\tan(t\,\Omega/2)` by the half-angle identities (no sine is evaluated), so equal and
+    nearly equal endpoints are exact (the weights tend to 1 - t, t), and antipodal ones (only
+    with ``shortest=False``) follow a fixed perpendicular great circle.
     Notebook 07_interpolation derives it, and that it equals :math:`(q_1 q_0^*)^t q_0`.
 
     Examples
@@ -238,8 +239,8 @@ def slerp_vectors(u: ArrayLike, w: ArrayLike, t: ArrayLike) -> NDArray[np.float6
     """
     a0 = v.as_vectors(u, "u")
     a1 = v.as_vectors(w, "w")
-    v.check_unit(kernels.norm(a0), "u", "vector")
-    v.check_unit(kernels.norm(a1), "w", "vector")
+    v.check_unit_rows(a0, "u", "vector")
+    v.check_unit_rows(a1, "w", "vector")
     tt = _t_array(t)
     v.batch_shape(u=a0.shape[:-1], w=a1.shape[:-1], t=tt.shape)
     return kernels.slerp(a0, a1, tt)  # sin((1-t)θ)/sin θ u + sin(tθ)/sin θ w, cos θ = u·w

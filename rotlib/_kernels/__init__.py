@@ -7,16 +7,16 @@ one function of this package, which computes it fast on plain float arrays and c
 =====================  ========================================================================
 module                 what it holds
 =====================  ========================================================================
-``tuning``             every block size and threshold, named (BLOCK, MATMUL_BLOCK, SCAN_ROWS, ..)
+``tuning``             every block size and threshold, named (BLOCK, MATRIX_BLOCK, SCAN_ROWS, ..)
 ``blocks``             :func:`blockwise`, the one loop that walks a batch in cache-sized blocks
 ``quat``               the Hamilton product (one Cayley-Dickson product), norms, rotate, q <-> R
                        (Markley's branch method and the nearest rotation), axis-angle, exp, log,
                        and cos/sin of a half angle through tan(a/4)
 ``matrix``             elementary rotations, the cross-product matrix, the axis-angle matrix
 ``euler``              Euler / Tait-Bryan angles -> quaternion, matrix -> angles (gimbal lock)
-``slerp``              slerp of unit quaternions and unit vectors (sinc weights, antipodes)
+``slerp``              slerp of unit quaternions and unit vectors (tan half angles, antipodes)
 ``scan``               the exponential integrator: step rotations and their prefix scan
-``checks``             finiteness and orthogonality/determinant of matrices, measured fast
+``checks``             finiteness, unit norms and orthogonality/determinant, measured fast
 =====================  ========================================================================
 
 Students: nothing here is needed to understand the mathematics; it is what makes a million
@@ -26,7 +26,7 @@ rotations take milliseconds in pure numpy. Start with ``blocks`` (the layout ide
 
 from .._tolerances import ZERO_CHORD
 from .blocks import ZeroNormError, blockwise
-from .checks import all_finite, rotation_errors
+from .checks import all_finite, norm2_within, rotation_errors
 from .euler import euler_to_quaternion, matrix_to_euler
 from .matrix import add_skew, axis_angle_matrix, elementary_rotation, skew
 from .quat import (
@@ -74,6 +74,7 @@ __all__ = [
     "nearest_rotation",
     "norm",
     "norm2",
+    "norm2_within",
     "rotate",
     "rotation_errors",
     "scaled_norm",

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from .blocks import blockwise
-from .tuning import FINITE_BY_SUM
+from .tuning import BLOCK, FINITE_BY_SUM
 
 _mul, _add, _sub = np.multiply, np.add, np.subtract
 
@@ -22,6 +22,19 @@ def all_finite(a: np.ndarray) -> bool:
             if np.isfinite(np.add.reduce(a, axis=None)):
                 return True
     return bool(np.isfinite(a).all())
+
+
+def norm2_within(a: np.ndarray, lo: float, hi: float) -> bool:
+    """Whether every ``|a|^2`` along the last axis lies in ``[lo, hi]``: one pass over `a` in
+    blocks, no array of norms (False for NaN, which compares false)."""
+    rows = a.reshape(-1, a.shape[-1])
+    step = 2 * BLOCK
+    for start in range(0, rows.shape[0], step):
+        block = rows[start : start + step]
+        n2 = np.einsum("ij,ij->i", block, block)
+        if not (n2.min() >= lo and n2.max() <= hi):
+            return False
+    return True
 
 
 def rotation_errors(R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -15,8 +15,8 @@ additions: 8 passes over a block instead of 28 real ones. :func:`cd_product` is 
 implementation; the batch product :func:`mul` and the prefix scan of ``rotlib._kernels.scan``
 both call it.
 
-Matrices through one matrix product
------------------------------------
+Matrices
+--------
 The nine entries of R are fixed linear combinations of the ten products ``s^2, x^2, ..., y z``
 (and the ten entries of Markley's matrix K are linear combinations of the nine entries of R), so
 one ``np.matmul`` (BLAS) per block computes them all and writes the output rows in order.
@@ -30,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 
 from .blocks import blockwise, check_norm2, linear_map
-from .tuning import MATMUL_BLOCK, SMALL_NORM
+from .tuning import MATRIX_BLOCK, ROTATE_BLOCK, SMALL_NORM
 
 _mul, _add, _sub = np.multiply, np.add, np.subtract
 
@@ -166,10 +166,15 @@ def cos_sin_half(t, c, s):
 
 
 def _rotate_block(out, q, vec, tmp):
-    k, tx, ty, tz, p, r = tmp
-    s, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    vx, vy, vz = vec[:, 0], vec[:, 1], vec[:, 2]
-    # k = 2 / |q|^2 ;  t = u x v ;  v' = v + k (s t + u x t)   (the vector part of q (0, v) q^-1)
+    C, V, T, k, p, r = tmp  # (4, m), (3, m), (3, m) and three columns
+    # the components as contiguous rows (two transposing copies): every pass below then runs
+    # on contiguous memory, which numpy's SIMD loops handle several times faster than strides
+    np.copyto(C, q.T)
+    np.copyto(V, vec.T)
+    s, x, y, z = C
+    vx, vy, vz = V
+    tx, ty, tz = T
+    # k = 2 / |q|^2 ;  t = k (u x v) ;  v' = v + s t + u x t   (the vector part of q (0, v) q^-1)
     _norm2_into(k, s, x, y, z, p)
     check_norm2(k)
     np.divide(2.0, k, out=k)
@@ -177,6 +182,7 @@ def _rotate_block(out, q, vec, tmp):
         _mul(a, b, out=t)
         _mul(c, d, out=p)
         _sub(t, p, out=t)
+    _mul(T, k, out=T)  # the three rows in one call
     for o, vc, tc, (a, b, c, d) in (
         (out[:, 0], vx, tx, (y, tz, z, ty)),
         (out[:, 1], vy, ty, (z, tx, x, tz)),
@@ -187,7 +193,6 @@ def _rotate_block(out, q, vec, tmp):
         _add(p, r, out=p)
         _mul(c, d, out=r)
         _sub(p, r, out=p)
-        _mul(p, k, out=p)
         _add(vc, p, out=o)
 
 
@@ -195,14 +200,19 @@ def rotate(q: np.ndarray, vec: np.ndarray) -> np.ndarray:
     """Vector part of ``q (0, v) q^-1`` for quaternions (..., 4) and vectors (..., 3).
 
     Raises ZeroNormError for a zero quaternion."""
-    return blockwise(_rotate_block, (3,), (q, 1), (vec, 1), scratch=(np.float64,) * 6)
+    scratch = ((np.float64, 4), (np.float64, 3), (np.float64, 3)) + (np.float64,) * 3
+    return blockwise(_rotate_block, (3,), (q, 1), (vec, 1), scratch=scratch, block=ROTATE_BLOCK)
 
 
 # --- quaternion -> matrix ----------------------------------------------------------------------
 # Every entry of R is a quadratic form in q / |q|. With the ten products
 #   P = (ss, xx, yy, zz, sx, sy, sz, xy, xz, yz) / |q|^2      (rows of a (10, m) block)
 # the nine entries, row by row, are R (m, 9) = P.T @ _R_OF_P (10, 9): one matrix product (BLAS)
-# per block, written straight into the contiguous output rows.
+# per block, written straight into the contiguous output rows. (Nine sums written column by
+# column into the output instead, 20 flops per quaternion against the product's 180, measured
+# slower: a strided column write costs three times a contiguous pass, and BLAS writes rows.)
+# The components are copied to contiguous rows first, and 1/|q|^2 scales the four squares and
+# three of the components (x, y, z)/|q|^2 rather than all ten products.
 _SS, _XX, _YY, _ZZ, _SX, _SY, _SZ, _XY, _XZ, _YZ = range(10)
 _R_OF_P = linear_map(
     {
@@ -222,17 +232,18 @@ _R_OF_P = linear_map(
 
 
 def _to_matrix_block(out, q, tmp):
-    P, n2 = tmp  # (10, m), (m,)
-    qt = q.T  # (4, m): the components, strided views (a contiguous copy first is slower)
-    s, x, y, z = qt
-    np.square(qt, out=P[:4])  # ss xx yy zz
-    np.add.reduce(P[:4], axis=0, out=n2)
-    check_norm2(n2)
-    np.divide(1.0, n2, out=n2)
-    _mul(s, qt[1:], out=P[4:7])  # sx sy sz
-    _mul(x, qt[2:], out=P[7:9])  # xy xz
-    _mul(y, z, out=P[9])  # yz
-    _mul(P, n2, out=P)
+    C, P, U, r = tmp  # (4, m), (10, m), (3, m), (m,)
+    np.copyto(C, q.T)  # the components as contiguous rows
+    s, x, y = C[:3]
+    np.square(C, out=P[:4])  # ss xx yy zz
+    np.add.reduce(P[:4], axis=0, out=r)
+    check_norm2(r)
+    np.divide(1.0, r, out=r)
+    _mul(P[:4], r, out=P[:4])  # the squares over |q|^2
+    _mul(C[1:], r, out=U)  # (x, y, z) / |q|^2
+    _mul(s, U, out=P[4:7])  # sx sy sz
+    _mul(x, U[1:], out=P[7:9])  # xy xz
+    _mul(y, U[2], out=P[9])  # yz
     np.matmul(P.T, _R_OF_P, out=out.reshape(-1, 9))
 
 
@@ -240,8 +251,8 @@ def to_matrix(q: np.ndarray) -> np.ndarray:
     """``I + 2/|q|^2 (s [u]x + [u]x^2)``: the rotation matrix of q (any non-zero norm).
 
     Raises ZeroNormError for a zero quaternion."""
-    scratch = ((np.float64, 10), np.float64)
-    return blockwise(_to_matrix_block, (3, 3), (q, 1), scratch=scratch, block=MATMUL_BLOCK)
+    scratch = ((np.float64, 4), (np.float64, 10), (np.float64, 3), np.float64)
+    return blockwise(_to_matrix_block, (3, 3), (q, 1), scratch=scratch, block=MATRIX_BLOCK)
 
 
 # --- matrix -> quaternion ----------------------------------------------------------------------

@@ -16,9 +16,15 @@ BLOCK = 4096
 operand, so a block's operands, output and a dozen one-column scratch buffers (32 KiB each) fit in
 a 2 MiB L2 cache."""
 
-MATMUL_BLOCK = 2 * BLOCK
-"""Rows per block of the kernels whose linear part is one matrix product (BLAS), such as
-quaternion -> matrix: the product is more efficient on more rows."""
+MATRIX_BLOCK = 2 * BLOCK
+"""Rows per block of quaternion -> matrix, whose linear part is one matrix product (BLAS): the
+product is more efficient on more rows; past about 10^4 rows OpenBLAS starts threads, which
+cost more than they bring on two cores (benchmarks/findings.md)."""
+
+ROTATE_BLOCK = 4 * BLOCK
+"""Rows per block of rotating vectors: 40 short passes per block, so numpy's fixed cost per
+call (about a microsecond) decides, and longer blocks win although a block with its scratch
+(about 3 MiB) no longer fits in L2 (benchmarks/findings.md)."""
 
 SMALL_NORM = 4 * BLOCK
 """Arrays of at most this many numbers get |a|^2 from one ``einsum`` call; larger ones block by
@@ -59,3 +65,8 @@ quaternion is read off by Markley's branch method. An accepted matrix farther fr
 
 MIN_RATE = 1e-150
 """|ω| is clamped to at least this in the exponential step, so that ω = 0 needs no special case."""
+
+TINY_TAN = 1e-150
+"""Slerp clamps tan(Ω/2) to at least this (and |a1 + a0|^2 too): for equal endpoints the weights
+then come out as exactly 1 - t and t (tan(t x) = t x at x = 1e-150), with no 0/0; squared it is
+still a normal float."""
