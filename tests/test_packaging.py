@@ -1,6 +1,7 @@
-"""The project's frame: pyproject.toml and environment.yml agree, the notebook lists match the
-files, every notebook is committed in the state strict nbval and RISE expect, and CI runs the
-README's test command."""
+"""The project's frame: environment.yml is pyproject's student environment (its dependencies and
+the `course` extra, no test tool), .ci/minimum-versions.txt pins pyproject's lower bounds, the
+notebook lists match the files, every notebook is committed in the state strict nbval and RISE
+expect, and CI runs the README's test command."""
 
 from __future__ import annotations
 
@@ -11,20 +12,39 @@ from pathlib import Path
 
 import pytest
 from packaging.requirements import Requirement
+from packaging.specifiers import SpecifierSet
+from packaging.version import Version
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SLIDE_TYPES = {"slide", "subslide", "fragment", "skip", "notes", "-"}
 
 
-def _pyproject_requirements() -> dict[str, str]:
+STUDENT_EXTRAS = ("course",)  # what environment.yml holds besides the dependencies
+# test and CI tools that must stay out of the student environment, whichever extra lists them
+TEST_TOOLS = {"pytest", "pytest-xdist", "nbval", "hypothesis", "ruff", "check-jsonschema"}
+TEST_TOOLS |= {"playwright", "jupyterhub", "pypdf", "nbclient", "sphinx", "myst-nb"}
+MINIMUM_PINS = ROOT / ".ci" / "minimum-versions.txt"
+
+
+def _requirements(extras: tuple[str, ...] | None = None) -> list[Requirement]:
+    """pyproject's dependencies and the named extras (every extra if None), as written."""
     data = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    optional = data["optional-dependencies"]
     reqs = list(data["dependencies"])
-    for extra in ("course", "test"):
-        reqs += data["optional-dependencies"][extra]
-    out = {}
-    for r in map(Requirement, reqs):
-        out[r.name.lower()] = str(r.specifier)
+    for extra in optional if extras is None else extras:
+        reqs += optional[extra]
+    return [Requirement(r) for r in reqs]
+
+
+def _pyproject_requirements(extras: tuple[str, ...] = STUDENT_EXTRAS) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for r in _requirements(extras):
+        name = r.name.lower()
+        assert out.get(name, str(r.specifier)) == str(r.specifier), (
+            f"pyproject.toml gives {name} two ranges: {out[name]} and {r.specifier}"
+        )
+        out[name] = str(r.specifier)
     return out
 
 
@@ -38,14 +58,95 @@ def _environment_requirements() -> dict[str, str]:
     return out
 
 
-def test_environment_yml_matches_pyproject():
+def test_environment_yml_is_the_student_environment_of_pyproject():
+    # environment.yml = pyproject's dependencies + the `course` extra, with the same ranges
     py, env = _pyproject_requirements(), _environment_requirements()
     assert py == env, (
-        "environment.yml and pyproject.toml disagree: "
+        "environment.yml and pyproject.toml (dependencies + course) disagree: "
         f"only in pyproject {sorted(set(py) - set(env))}, only in environment.yml "
         f"{sorted(set(env) - set(py))}, different ranges "
         f"{ {k: (py[k], env[k]) for k in set(py) & set(env) if py[k] != env[k]} }"
     )
+
+
+def test_environment_yml_holds_no_test_or_ci_tool():
+    env = set(_environment_requirements())
+    only_elsewhere = {r.name.lower() for r in _requirements()} - set(_pyproject_requirements())
+    assert not env & (TEST_TOOLS | only_elsewhere), (
+        f"environment.yml installs test/CI tools {sorted(env & (TEST_TOOLS | only_elsewhere))}: "
+        "they belong in pyproject's extras only"
+    )
+    assert not TEST_TOOLS & set(_pyproject_requirements()), "a test tool in the course extra"
+
+
+def _lower_bound(specifier) -> Version | None:
+    lows = [Version(s.version) for s in specifier if s.operator in (">=", "==", "~=")]
+    return max(lows) if lows else None
+
+
+def _minimum_pins() -> dict[str, str]:
+    pins = {}
+    for line in MINIMUM_PINS.read_text().splitlines():
+        line = line.split("#")[0].strip()
+        if line:
+            name, sep, version = line.partition("==")
+            assert sep and version, f"{MINIMUM_PINS.name}: not name==version: {line!r}"
+            pins[name.strip().lower()] = version.strip()
+    return pins
+
+
+def _minimum_mismatches(pins: dict[str, str]) -> list[str]:
+    """Where the pins and pyproject's lower bounds disagree (empty: in step)."""
+    reqs: dict[str, list[Requirement]] = {}
+    for r in _requirements():
+        reqs.setdefault(r.name.lower(), []).append(r)
+    bad = []
+    for name, version in pins.items():
+        if name not in reqs:
+            bad.append(f"{name} is pinned but pyproject.toml does not require it")
+            continue
+        lows = [low for r in reqs[name] if (low := _lower_bound(r.specifier)) is not None]
+        if not lows or Version(version) != max(lows):
+            low = max(lows, default=None)
+            bad.append(f"{name}=={version} but pyproject.toml's lower bound is {low}")
+        for r in reqs[name]:
+            if not r.specifier.contains(version):
+                bad.append(f"{name}=={version} is outside pyproject.toml's {name}{r.specifier}")
+    for r in _requirements(()):
+        if r.name.lower() not in pins:
+            bad.append(f"rotlib's dependency {r.name} has no pin")
+    return bad
+
+
+def test_every_requirement_has_a_lower_bound():
+    assert [str(r) for r in _requirements() if _lower_bound(r.specifier) is None] == []
+
+
+def test_minimum_versions_are_pyprojects_lower_bounds():
+    assert _minimum_mismatches(_minimum_pins()) == []
+
+
+def test_minimum_versions_check_notices_a_bound_out_of_step():
+    pins = _minimum_pins()
+    assert Version(pins["numpy"]) == _lower_bound(SpecifierSet(_pyproject_requirements()["numpy"]))
+    older = dict(pins, numpy="1.26.4")
+    assert any("numpy==1.26.4" in m for m in _minimum_mismatches(older))
+    assert any(
+        "sympy has no pin" in m
+        for m in _minimum_mismatches({k: v for k, v in pins.items() if k != "sympy"})
+    )
+    assert any("not require" in m for m in _minimum_mismatches(dict(pins, torch="2.0")))
+
+
+def test_minimum_versions_job_installs_the_pins_and_ci_runs_it_on_request():
+    job = (ROOT / ".ci" / "minimum-versions").read_text()
+    assert ".ci/minimum-versions.txt" in job and '-r "$PINS"' in job and "--nbval" in job
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert re.search(
+        r'^if \[ "\$\{ROTLIB_MINIMUM_VERSIONS:-\}" = 1 \]; then\n\s+\.ci/minimum-versions$',
+        ci,
+        re.M,
+    ), "CI runs the minimum-versions job only when asked (it needs PyPI)"
 
 
 def test_environment_yml_installs_rotlib_itself():
@@ -130,10 +231,12 @@ WORKFLOW = ROOT / ".github" / "workflows" / "ci.yml"
 def test_github_workflow_is_valid_and_runs_the_ci_script_on_push_and_pull_request():
     flow, triggers = linted_workflow(WORKFLOW)
     assert {"push", "pull_request"} <= set(triggers)
-    (job,) = flow["jobs"].values()
-    runs = [step.get("run", "") for step in job["steps"]]
+    assert set(flow["jobs"]) == {"test", "minimum-versions"}
+    runs = [step.get("run", "") for step in flow["jobs"]["test"]["steps"]]
     assert "bash .ci/run" in runs  # .ci/run installs the system packages and runs the README's
     # test command (test_ci_runs_the_readme_test_command checks that part)
+    runs = [step.get("run", "") for step in flow["jobs"]["minimum-versions"]["steps"]]
+    assert "bash .ci/minimum-versions" in runs  # the lower bounds, installed exactly, tested
 
 
 PAGES = ROOT / ".github" / "workflows" / "pages.yml"
