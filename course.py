@@ -16,11 +16,16 @@
 venv; nothing is installed outside ``.venv``. Set ``ROTLIB_VENV`` to use another location, or
 give ``--here`` (``python course.py --here test``) to use the active environment as it is (a conda
 environment made from environment.yml): then nothing is installed at all.
+
+Each command is one `command(...)` call in `parser()`: its name, help and options, the function
+that runs it (`cmd_*`), the extras of pyproject.toml its set-up installs, and whether arguments
+it does not know go on to the tool it runs (JupyterLab, pytest, the benchmark, tools/).
 """
 
 from __future__ import annotations
 
 import argparse
+import difflib
 import os
 import shutil
 import signal
@@ -31,23 +36,30 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent
 VENV = Path(os.environ.get("ROTLIB_VENV", ROOT / ".venv"))
 NOTEBOOKS = ROOT / "notebooks"
-EXTRAS = {
-    "lab": "course",
-    "test": "course,site,test",
-    "refresh": "course,test",
-    "bench": "bench",
-    "export": "course",
-    "export-pdf": "course,pdf",
-    "build": "course,site",
-}
+INDEX = NOTEBOOKS / "00_index.ipynb"  # what `lab` opens
 EXPORT_DIR = ROOT / "build" / "export"
 PYTHON_MIN = (3, 11)
 MARKER = ".made-by-course-py"  # in a venv that course.py made, and so may rebuild
 SHUTDOWN_WAIT_S = 30.0
+# `test --quick` (the unit tests, doctests and strict nbval, in about 2 minutes on 2 cores) leaves
+# out these files, which start a browser or a hub, build the editions or run a tool end to end
+# (the full `test` and CI run them), and the tests marked QUICK_MARKER (pyproject.toml has it)
+QUICK_SKIP = {
+    "tests/test_browser.py": "Chromium through JupyterLab: every notebook, slideshow and export",
+    "tests/test_site.py": "builds the course website and runs axe-core on it in Chromium",
+    "tests/test_hub.py": "a JupyterHub with students on it",
+    "tests/test_editions.py": "builds the three editions",
+    "tests/test_handouts.py": "prints handouts with Chromium",
+    "tests/test_release.py": "builds the student edition into clones of the repository",
+    "tests/test_refresh.py": "re-executes notebooks with tools/refresh_notebooks.py",
+    "tests/test_benchmark_smoke.py": "runs the benchmark script",
+}
+QUICK_MARKER = "slow"
+QUICK_WORKERS = 2  # pytest-xdist processes; each notebook runs whole on one of them
 # what each extra must make importable, for --here (the active environment is used as it is)
 MODULES = {
     "course": ["jupyterlab", "jupyterlab_rise", "ipywidgets", "ipykernel"],
-    "test": ["pytest", "nbval", "hypothesis", "scipy", "ruff", "nbclient", "pypdf"],
+    "test": ["pytest", "nbval", "hypothesis", "scipy", "ruff", "nbclient", "pypdf", "xdist"],
     "bench": ["scipy", "quaternion"],
     "site": ["sphinx", "myst_nb", "sphinx_book_theme"],
     "pdf": ["playwright"],
@@ -216,7 +228,7 @@ def user_path(arg: str, what: str) -> Path:
 
 
 def _looks_like_path(arg: str) -> bool:
-    if arg.startswith("-"):
+    if not arg or arg.startswith("-"):  # "" is an option's value (-m ""), not the current folder
         return False
     head = arg.split("::", 1)[0]
     return "/" in head or head.endswith((".py", ".ipynb")) or Path(head).exists()
@@ -264,11 +276,18 @@ def serve(cmd: list[str]) -> int:
     return 0
 
 
+def lab_url_path(notebook: Path = INDEX) -> str:
+    """The JupyterLab path that opens `notebook` (a file under ROOT): /lab/tree/notebooks/...
+
+    Given to JupyterLab as its default URL, so that the URL it prints (the one to open by hand
+    after --no-browser) and the redirect from / open the notebook instead of the Launcher."""
+    return "/lab/tree/" + notebook.relative_to(ROOT).as_posix()
+
+
 def cmd_lab(args: argparse.Namespace) -> int:
-    py = setup(EXTRAS["lab"])
+    py = setup(args.extras)
     # Jupyter refuses to start as root unless told (containers, CI boxes); a student is not root
     as_root = ["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else []
-    index = NOTEBOOKS / "00_index.ipynb"
     return serve(
         [
             py,
@@ -277,37 +296,46 @@ def cmd_lab(args: argparse.Namespace) -> int:
             "lab",
             "--notebook-dir",
             ROOT,
+            # LabApp's, not ServerApp's: JupyterLab sets the server's default_url from its own
+            f"--LabApp.default_url={lab_url_path()}",
             *as_root,
             *args.extra,
-            index,
+            INDEX,  # what the browser opens when JupyterLab starts one
         ]
     )
 
 
+def lint_targets(paths: list[str]) -> list[str]:
+    """What ruff checks before pytest runs `paths` (resolved, maybe with ::node ids): the files
+    and folders themselves, or, for the whole suite, nothing, so that ruff lints the paths
+    pyproject.toml's [tool.ruff] include names."""
+    return list(dict.fromkeys(p.split("::", 1)[0] for p in paths))
+
+
+def pytest_command(args: argparse.Namespace, paths: list[str], options: list[str]) -> list[str]:
+    """pytest's arguments for `course.py test`: the paths (the whole suite if none), strict
+    nbval, and for --quick the skips and the workers."""
+    targets = paths or ["tests", "rotlib", *map(str, sorted(NOTEBOOKS.glob("*.ipynb")))]
+    nbval = ["--nbval", "--nbval-sanitize-with", str(ROOT / "tools" / "nbval_sanitize.cfg")]
+    quick = []
+    if args.quick:
+        # --ignore only narrows a folder it is under: a file named on the command line still runs
+        quick += [f"--ignore={ROOT / path}" for path in QUICK_SKIP]
+        quick += ["-m", f"not {QUICK_MARKER}"]
+        # nbval's cells share their notebook's kernel: one worker per file (nbval's README)
+        quick += ["-n", str(QUICK_WORKERS), "--dist", "loadscope"]
+    # the user's options last: theirs win (pytest keeps the last -m, -n)
+    return [*targets, *nbval, *quick, "--durations=15", *options]
+
+
 def cmd_test(args: argparse.Namespace) -> int:
     paths, options = pytest_targets(args.extra)
-    py = setup(EXTRAS["test"])
-    code = run(
-        [
-            py,
-            "-m",
-            "ruff",
-            "check",
-            "rotlib",
-            "tests",
-            "benchmarks",
-            "notebooks",
-            "tools",
-            "course.py",
-        ],
-        cwd=ROOT,
-    )
+    py = setup(args.extras)
+    code = run([py, "-m", "ruff", "check", *lint_targets(paths)], cwd=ROOT)
     if code != 0:
         print("ruff found problems (above); fix them or run `ruff check --fix`.")
         return code
-    targets = paths or ["tests", "rotlib", *map(str, sorted(NOTEBOOKS.glob("*.ipynb")))]
-    nbval = ["--nbval", "--nbval-sanitize-with", str(ROOT / "tools" / "nbval_sanitize.cfg")]
-    return run([py, "-m", "pytest", *targets, *nbval, "--durations=15", *options], cwd=ROOT)
+    return run([py, "-m", "pytest", *pytest_command(args, paths, options)], cwd=ROOT)
 
 
 def cmd_refresh(args: argparse.Namespace) -> int:
@@ -315,7 +343,7 @@ def cmd_refresh(args: argparse.Namespace) -> int:
     for t in targets:
         if t.suffix != ".ipynb" or not t.is_file():
             raise CourseError(f"not a notebook (an .ipynb file): {t}")
-    py = setup(EXTRAS["refresh"])
+    py = setup(args.extras)
     targets = targets or sorted(NOTEBOOKS.glob("*.ipynb"))
     return run([py, ROOT / "tools" / "refresh_notebooks.py", *targets], cwd=ROOT)
 
@@ -332,7 +360,7 @@ def cmd_export(args: argparse.Namespace) -> int:
             "export --pdf prints with Chromium: install it (`sudo apt-get install chromium`) "
             "and run the command again"
         )
-    py = setup(EXTRAS["export-pdf" if args.pdf else "export"])
+    py = setup(args.extras + (",pdf" if args.pdf else ""))
     tool = ROOT / "tools" / "export_notebooks.py"
     code = run([py, tool, "--out", out.resolve(), *targets], cwd=ROOT)
     if code or not args.pdf:
@@ -369,14 +397,39 @@ def cmd_release(args: argparse.Namespace) -> int:
 def cmd_build(args: argparse.Namespace) -> int:
     if {"-h", "--help"} & set(args.extra):  # the tool's own help, before any set-up
         return _tool("editions").main(args.extra)
-    py = setup(EXTRAS["build"])
+    py = setup(args.extras)
     # no cwd: --out is relative to where the user stands
     return run([py, ROOT / "tools" / "editions.py", *args.extra])
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    py = setup(EXTRAS["bench"])
+    py = setup(args.extras)
     return run([py, ROOT / "benchmarks" / "bench.py", *args.extra], cwd=ROOT)
+
+
+HERE_HELP = (
+    "use the active Python environment (e.g. conda, from environment.yml) instead of .venv; "
+    "nothing is installed (before or after the command)"
+)
+
+
+def command(
+    sub: argparse._SubParsersAction,
+    name: str,
+    func,
+    *,
+    extras: str | None = None,
+    pass_through: bool = False,
+    **parser_kw,
+) -> argparse.ArgumentParser:
+    """Register one command: its parser (`parser_kw` go to add_parser), the function that runs
+    it, the pyproject extras its set-up installs (None: no set-up), and whether the arguments it
+    does not know go on to the tool it runs. The one place where a command is described."""
+    cmd = sub.add_parser(name, **parser_kw)
+    # after the command too (`course.py lab --here`); SUPPRESS keeps a --here given before it
+    cmd.add_argument("--here", action="store_true", default=argparse.SUPPRESS, help=HERE_HELP)
+    cmd.set_defaults(func=func, extras=extras, pass_through=pass_through)
+    return cmd
 
 
 def parser() -> argparse.ArgumentParser:
@@ -385,37 +438,56 @@ def parser() -> argparse.ArgumentParser:
         description=__doc__.split("\n\n")[0] + "\n\n" + __doc__.split("\n\n")[1],
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    top.add_argument(
-        "--here",
-        action="store_true",
-        help="use the active Python environment (e.g. conda, from environment.yml) instead of "
-        ".venv; nothing is installed",
-    )
+    top.add_argument("--here", action="store_true", help=HERE_HELP)
     sub = top.add_subparsers(dest="command", metavar="COMMAND")
-    sub.add_parser(
+    command(
+        sub,
         "lab",
+        cmd_lab,
+        extras="course",
+        pass_through=True,
         help="set up (once) and open the course in JupyterLab",
         description="Set up .venv (once) and open notebooks/00_index.ipynb in JupyterLab, with the "
-        "repository as the file browser's root. Ctrl-C stops the server cleanly. Other "
-        "arguments go to `jupyter lab` (e.g. --port 8899 --no-browser).",
+        "repository as the file browser's root; the URL it prints opens the same notebook. "
+        "Ctrl-C stops the server cleanly. Other arguments go to `jupyter lab` (e.g. --port 8899 "
+        "--no-browser).",
     )
-    sub.add_parser(
+    test = command(
+        sub,
         "test",
+        cmd_test,
+        extras="course,site,test",
+        pass_through=True,
         help="set up (once) and run the whole test suite",
         description="Set up .venv (once), run ruff, then pytest on tests/, rotlib's doctests and "
-        "every notebook under strict nbval. Paths narrow the run (relative to where you stand: "
-        "`course.py test tests/test_sym.py`, `course.py test notebooks/05_quaternion_algebra.ipynb`"
-        "); other arguments go to pytest (e.g. -k slerp, -x).",
+        "every notebook under strict nbval. Paths narrow the run, and what ruff checks (relative "
+        "to where you stand: `course.py test tests/test_sym.py`, `course.py test "
+        "notebooks/05_quaternion_algebra.ipynb`); other arguments go to pytest (e.g. -k slerp, "
+        "-x).",
     )
-    refresh = sub.add_parser(
+    test.add_argument(
+        "--quick",
+        action="store_true",
+        help=f"the unit tests, doctests and strict nbval of the notebooks on {QUICK_WORKERS} "
+        "processes, without the browser, hub, website, editions, handouts, release, refresh and "
+        f"benchmark tests and those marked {QUICK_MARKER!r}: about 2 minutes instead of 10, for "
+        "a student or author who changed a notebook or rotlib",
+    )
+    refresh = command(
+        sub,
         "refresh",
+        cmd_refresh,
+        extras="course,test",
         help="re-execute notebooks in place on a fresh kernel",
         description="Re-execute notebooks in place, top to bottom on a fresh kernel, as strict "
         "nbval will check them (all of notebooks/ if none is named). Review `git diff` afterwards.",
     )
     refresh.add_argument("notebooks", nargs="*", metavar="NOTEBOOK", help="paths of .ipynb files")
-    export = sub.add_parser(
+    export = command(
+        sub,
         "export",
+        cmd_export,
+        extras="course",  # and pdf, with --pdf
         help="export every notebook as an offline reveal.js deck and HTML page",
         description="Write every notebook (or the ones named) as a reveal.js slide deck "
         "(NN_name.slides.html) and an HTML page (NN_name.html) into build/export/, with "
@@ -431,23 +503,37 @@ def parser() -> argparse.ArgumentParser:
         help="also print the handouts into DIR/handouts/ with Chromium: each student deck (one "
         "slide per page) and page, and the instructor's deck with its speaker notes",
     )
-    sub.add_parser(
+    command(
+        sub,
         "build",
+        cmd_build,
+        extras="course,site",
+        pass_through=True,
         help="build the editions: student workbook, course website, instructor's edition",
         add_help=False,  # tools/editions.py has its own --help, with prog "course.py build"
     )
-    sub.add_parser(
+    command(
+        sub,
         "release",
+        cmd_release,
+        pass_through=True,
         help="commit the student edition to a branch of this repository (never pushes)",
         add_help=False,  # tools/release.py has its own --help, with prog "course.py release"
     )
-    sub.add_parser(
+    command(
+        sub,
         "hub-link",
+        cmd_hub_link,
+        pass_through=True,
         help="print the nbgitpuller link that hands the course out on a JupyterHub",
         add_help=False,  # tools/hub_link.py has its own --help, with prog "course.py hub-link"
     )
-    sub.add_parser(
+    command(
+        sub,
         "bench",
+        cmd_bench,
+        extras="bench",
+        pass_through=True,
         help="benchmark rotlib against scipy and numpy-quaternion",
         description="Run benchmarks/bench.py (N = 10^6 by default). Its options: --n N, "
         "--repeat R, --steps S, --only NAME, --out FILE.md.",
@@ -455,24 +541,22 @@ def parser() -> argparse.ArgumentParser:
     return top
 
 
-COMMANDS = {
-    "lab": cmd_lab,
-    "test": cmd_test,
-    "refresh": cmd_refresh,
-    "bench": cmd_bench,
-    "export": cmd_export,
-    "hub-link": cmd_hub_link,
-    "build": cmd_build,
-    "release": cmd_release,
-}
-PASS_THROUGH = {
-    "lab",
-    "test",
-    "bench",
-    "hub-link",
-    "build",
-    "release",
-}  # extra arguments go on to jupyter / pytest / bench.py
+def command_names(top: argparse.ArgumentParser) -> list[str]:
+    """The names of the commands registered on `top`, in the order of its help."""
+    for action in top._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return list(action.choices)
+    return []
+
+
+def unknown_command(word: str, names: list[str]) -> str:
+    """The one line for a mistyped command: the closest names (difflib, or a name it begins)
+    and every command."""
+    close = [n for n in names if word and n.startswith(word)]
+    close += [n for n in difflib.get_close_matches(word, names, n=3, cutoff=0.6) if n not in close]
+    guess = " or ".join(f"'{n}'" for n in close)
+    hint = f"; did you mean {guess}?" if close else "."
+    return f"course.py: no command '{word}'{hint} The commands: {', '.join(names)}."
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -481,18 +565,24 @@ def main(argv: list[str] | None = None) -> int:
     if not argv:
         top.print_help()
         return 0
+    # the command is the first word that is not an option (the top-level options take no value)
+    word = next((a for a in argv if not a.startswith("-")), None)
+    names = command_names(top)
+    if word is not None and word not in names:
+        print(unknown_command(word, names), file=sys.stderr)
+        return 2
     args, extra = top.parse_known_args(argv)
     if args.command is None:
         top.print_help()
         return 0
     global use_active_env
     use_active_env = args.here
-    if args.command in PASS_THROUGH:
+    if args.pass_through:
         args.extra = [a for a in extra if a != "--"] if extra[:1] != ["--"] else extra[1:]
     elif extra:
         top.error(f"unrecognized arguments: {' '.join(extra)}")
     try:
-        return COMMANDS[args.command](args)
+        return args.func(args)
     except CourseError as exc:
         print(f"course.py {args.command}: {exc}", file=sys.stderr)
         return 2

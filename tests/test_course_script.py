@@ -1,5 +1,7 @@
 """course.py, the README's entry point: each command runs what it promises, with paths that
-exist, its own help, one-line errors, and a clean stop on Ctrl-C."""
+exist, its own help, one-line errors, and a clean stop on Ctrl-C; one registry of commands, "did
+you mean" for a mistyped one, --here before or after the command, the URL `lab` prints, what
+`test` lints, and what `test --quick` leaves out."""
 
 from __future__ import annotations
 
@@ -11,7 +13,9 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
 import time
+import urllib.request
 from pathlib import Path
 
 import pytest
@@ -44,7 +48,7 @@ def test_lab_opens_the_index_notebook_from_the_repository_root(course):
     (cmd,) = course.calls
     assert cmd[1:4] == ["-m", "jupyter", "lab"]
     assert cmd[cmd.index("--notebook-dir") + 1] == str(ROOT)  # README and rotlib in reach
-    opened = [Path(c) for c in cmd if c.endswith(".ipynb")]
+    opened = [Path(c) for c in cmd if c.endswith(".ipynb") and not c.startswith("-")]
     assert opened and all(p.is_file() for p in opened), cmd
     assert opened[0].name == "00_index.ipynb"
 
@@ -55,11 +59,27 @@ def test_lab_passes_other_arguments_to_jupyter(course):
     assert cmd[cmd.index("--port") + 1] == "8899" and "--no-browser" in cmd
 
 
+def test_lab_makes_the_index_notebook_jupyterlabs_default_url(course):
+    """The URL JupyterLab prints (to open by hand after --no-browser) is its default URL: it must
+    open 00_index.ipynb, not the Launcher. LabApp's, since JupyterLab overrides ServerApp's."""
+    course.main(["lab", "--no-browser", "--LabApp.default_url=/lab/tree/README.md"])
+    (cmd,) = course.calls
+    ours = "--LabApp.default_url=/lab/tree/notebooks/00_index.ipynb"
+    assert ours in cmd and not any(c.startswith("--ServerApp.default_url") for c in cmd)
+    # the path under JupyterLab's root (the repository) is the notebook that opens in a browser
+    index = ROOT / "notebooks" / "00_index.ipynb"
+    assert ROOT / ours.split("/lab/tree/", 1)[1] == Path(cmd[-1]) == index
+    # a default URL of the user's own comes later, and so wins
+    assert cmd.index(ours) < cmd.index("--LabApp.default_url=/lab/tree/README.md")
+    assert course.lab_url_path(ROOT / "notebooks" / "05_quaternion_algebra.ipynb") == (
+        "/lab/tree/notebooks/05_quaternion_algebra.ipynb"
+    )
+
+
 def test_test_runs_ruff_then_pytest_with_strict_nbval_on_everything(course):
     assert course.main(["test"]) == 0
     ruff, pytest_cmd = course.calls
-    assert ruff[1:4] == ["-m", "ruff", "check"]
-    assert {"rotlib", "tests", "notebooks"} <= set(ruff)
+    assert ruff[1:] == ["-m", "ruff", "check"]  # what pyproject.toml's [tool.ruff] include names
     assert "--nbval" in pytest_cmd and "--nbval-lax" not in pytest_cmd
     sanitize = Path(pytest_cmd[pytest_cmd.index("--nbval-sanitize-with") + 1])
     assert sanitize.is_file()
@@ -70,16 +90,102 @@ def test_test_runs_ruff_then_pytest_with_strict_nbval_on_everything(course):
 def test_a_path_narrows_the_test_run_and_options_pass_through(course, monkeypatch):
     monkeypatch.chdir(ROOT / "tests")  # paths are relative to where the user stands
     course.main(["test", "test_sym.py", "-k", "slerp", "-x"])
-    pytest_cmd = course.calls[-1]
+    ruff, pytest_cmd = course.calls
     assert str(ROOT / "tests" / "test_sym.py") in pytest_cmd
     assert "tests" not in pytest_cmd and not any(c.endswith(".ipynb") for c in pytest_cmd)
     assert pytest_cmd[-3:] == ["-k", "slerp", "-x"]
+    assert ruff[1:] == ["-m", "ruff", "check", str(ROOT / "tests" / "test_sym.py")]
+
+
+def test_a_narrowed_run_lints_only_its_files_once_and_without_node_ids(course, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    nb = "notebooks/07_interpolation.ipynb"
+    course.main(["test", "tests/test_sym.py::test_x", nb, "tests/test_sym.py", "-x"])
+    ruff, pytest_cmd = course.calls
+    assert ruff[4:] == [str(ROOT / "tests" / "test_sym.py"), str(ROOT / nb)]
+    assert str(ROOT / "tests" / "test_sym.py") + "::test_x" in pytest_cmd
+
+
+def test_ruff_alone_lints_the_course_and_nothing_else():
+    """`ruff check` without paths (what the full `test` runs) takes its files from pyproject.toml:
+    every tracked Python file and notebook, none of .venv, build/ or the caches."""
+    if shutil.which("ruff", path=str(Path(sys.executable).parent)) is None:
+        pytest.skip("ruff is not installed in this environment")
+    ruff = [sys.executable, "-m", "ruff", "check", "--show-files"]
+    shown = subprocess.run(ruff, cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    files = {Path(line).resolve().relative_to(ROOT).as_posix() for line in shown.split()}
+    assert {"course.py", "conftest.py", "pyproject.toml", "rotlib/quaternion.py"} <= files
+    assert {f"notebooks/{n}" for n in NOTEBOOK_NAMES} <= files
+    for folder in ("rotlib", "tests", "tools", "benchmarks"):
+        assert any(f.startswith(folder + "/") for f in files), folder
+    assert not [f for f in files if f.startswith((".venv/", "build/", "docs/", "."))]
 
 
 def test_k_alone_filters_the_full_run(course):
     course.main(["test", "-k", "slerp"])
     pytest_cmd = course.calls[-1]
     assert "tests" in pytest_cmd and pytest_cmd[-2:] == ["-k", "slerp"]
+
+
+# --- test --quick --------------------------------------------------------------------------------
+
+
+def test_quick_runs_the_unit_tests_and_strict_nbval_without_the_slow_files(course):
+    assert course.main(["test", "--quick"]) == 0
+    ruff, pytest_cmd = course.calls
+    assert ruff[1:] == ["-m", "ruff", "check"]  # ruff takes a second: all of it, as in `test`
+    assert {"tests", "rotlib"} <= set(pytest_cmd) and "--nbval" in pytest_cmd
+    assert "--nbval-lax" not in pytest_cmd
+    assert {Path(c).name for c in pytest_cmd if c.endswith(".ipynb")} == NOTEBOOK_NAMES
+    ignored = {c.removeprefix("--ignore=") for c in pytest_cmd if c.startswith("--ignore=")}
+    assert ignored == {str(ROOT / path) for path in course.QUICK_SKIP}
+    for name in ("browser", "site", "hub", "editions", "handouts", "release"):
+        assert str(ROOT / "tests" / f"test_{name}.py") in ignored, name
+    assert all(Path(path).is_file() for path in ignored)  # a renamed file would run again
+    marker = pytest_cmd.index("-m", 3)  # after `python -m pytest`
+    assert pytest_cmd[marker + 1] == f"not {course.QUICK_MARKER}" == "not slow"
+    workers = pytest_cmd.index("-n")
+    assert pytest_cmd[workers + 1 : workers + 4] == ["2", "--dist", "loadscope"]
+
+
+def test_the_full_run_keeps_everything_on_one_process(course):
+    course.main(["test"])
+    pytest_cmd = course.calls[-1]
+    options = pytest_cmd[3:]  # after `python -m pytest`
+    assert not [c for c in options if c.startswith("--ignore") or c in ("-m", "-n", "--dist")]
+
+
+def test_quick_takes_paths_and_the_users_options_win(course, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    course.main(["test", "--quick", "notebooks/05_quaternion_algebra.ipynb", "-m", "", "-n", "0"])
+    ruff, pytest_cmd = course.calls
+    assert ruff[4:] == [str(ROOT / "notebooks" / "05_quaternion_algebra.ipynb")]
+    assert pytest_cmd[3:4] == [str(ROOT / "notebooks" / "05_quaternion_algebra.ipynb")]
+    assert pytest_cmd[-4:] == ["-m", "", "-n", "0"]  # pytest keeps the last of each
+    assert pytest_cmd.index("loadscope") < len(pytest_cmd) - 4
+
+
+def test_quick_is_named_in_the_help_and_the_readme(course, capsys):
+    with pytest.raises(SystemExit):
+        course.main(["test", "--help"])
+    assert "--quick" in capsys.readouterr().out
+    readme = (ROOT / "README.md").read_text()
+    start = readme.index("## Start here")
+    assert "python3 course.py test --quick" in readme[start : readme.index("\n## ", start + 1)]
+    # the full run stays the README's test command, and CI's
+    assert "python3 course.py test    # set up and run the whole test suite" in readme
+    ci = [line.strip() for line in (ROOT / ".ci" / "run").read_text().splitlines()]
+    assert "python3 course.py test" in ci and not [line for line in ci if "--quick" in line]
+
+
+def test_quick_needs_xdist_and_its_marker_is_registered():
+    course = _load_course()
+    pyproject = _pyproject()
+    test_extra = pyproject["project"]["optional-dependencies"]["test"]
+    assert any(req.startswith("pytest-xdist") for req in test_extra)
+    assert "xdist" in course.MODULES["test"]  # --here says so if it is missing
+    markers = pyproject["tool"]["pytest"]["ini_options"]["markers"]
+    assert any(m.startswith(course.QUICK_MARKER + ":") for m in markers)
 
 
 def test_a_missing_test_path_is_a_one_line_error(course, capsys):
@@ -142,6 +248,89 @@ def test_bench_runs_the_benchmark_script(course):
     course.main(["bench", "--n", "10"])
     (cmd,) = course.calls
     assert Path(cmd[1]) == ROOT / "benchmarks" / "bench.py" and cmd[-2:] == ["--n", "10"]
+
+
+# --- the registry of commands ----------------------------------------------------------------
+
+PASS_THROUGH = {"lab", "test", "bench", "build", "release", "hub-link"}  # what README promises
+
+
+def _pyproject() -> dict:
+    import tomllib
+
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())
+
+
+def test_each_command_is_registered_once_with_its_function_extras_and_pass_through():
+    course = _load_course()
+    top = course.parser()
+    names = course.command_names(top)
+    assert names == ["lab", "test", "refresh", "export", "build", "release", "hub-link", "bench"]
+    extras = set(_pyproject()["project"]["optional-dependencies"])
+    for name in names:
+        args, _ = top.parse_known_args([name])
+        assert args.func is getattr(course, "cmd_" + name.replace("-", "_")), name
+        assert args.pass_through is (name in PASS_THROUGH), name
+        needed = set(args.extras.split(",")) if args.extras else set()
+        assert needed <= extras and needed <= set(course.MODULES), name  # and --here checks them
+    for gone in ("COMMANDS", "PASS_THROUGH", "EXTRAS"):
+        assert not hasattr(course, gone), f"{gone}: a second registry of commands"
+
+
+def test_a_command_without_pass_through_refuses_unknown_arguments(course, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        course.main(["refresh", "--port=1"])
+    assert exit_.value.code == 2 and "unrecognized arguments: --port=1" in capsys.readouterr().err
+    assert course.calls == []
+
+
+def test_export_pdf_installs_the_pdf_extra_as_well(course, monkeypatch):
+    seen = []
+    monkeypatch.setattr(course, "setup", lambda extras: seen.append(extras) or Path("py"))
+    monkeypatch.setattr(course.Path, "exists", lambda self: True)  # as if Chromium were there
+    course.main(["export"])
+    course.main(["export", "--pdf"])
+    assert seen == ["course", "course,pdf"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "guess"),
+    [
+        (["tests"], "did you mean 'test'?"),
+        (["bulid", "--only", "student"], "did you mean 'build'?"),
+        (["--here", "refesh"], "did you mean 'refresh' or 'release'?"),
+        (["hub"], "did you mean 'hub-link'?"),
+        (["xyzzy"], "no command 'xyzzy'. The commands"),
+    ],
+)
+def test_a_mistyped_command_gets_one_line_with_the_closest_and_the_commands(
+    course, capsys, argv, guess
+):
+    assert course.main(argv) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1 and guess in err, err
+    assert err.startswith(f"course.py: no command '{next(a for a in argv if a[0] != '-')}'")
+    assert err.rstrip().endswith(
+        "The commands: lab, test, refresh, export, build, release, hub-link, bench."
+    )
+    assert course.calls == []
+
+
+def test_a_mistyped_command_from_the_shell_has_no_traceback():
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "course.py"), "tests"], capture_output=True, text=True
+    )
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.splitlines() == [
+        "course.py: no command 'tests'; did you mean 'test'? The commands: lab, test, refresh, "
+        "export, build, release, hub-link, bench."
+    ]
+
+
+def test_close_commands_are_all_named():
+    course = _load_course()
+    line = course.unknown_command("re", ["refresh", "release", "lab"])
+    assert "did you mean 'refresh' or 'release'?" in line
 
 
 # --- the interpreter and the virtual environment ---------------------------------------------
@@ -255,50 +444,74 @@ def test_ctrl_c_waits_for_the_server_to_clean_up_and_exits_quietly(tmp_path):
     assert "JupyterLab stopped" in out
 
 
+def _stop_lab(proc: subprocess.Popen, runtime: Path) -> None:
+    """Ctrl-C to the group of a course.serve wrapper (it stops its server); if that does not
+    work, kill the server (its own session: the pid in its runtime file) and the wrapper."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            pass
+    for info in runtime.glob("jpserver-*.json"):  # left only by a server still running
+        try:
+            os.kill(json.loads(info.read_text())["pid"], signal.SIGKILL)
+        except (ProcessLookupError, ValueError, KeyError):
+            pass
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+
+
+@pytest.mark.slow  # starts JupyterLab (about 10 s): not in `test --quick`
 @pytest.mark.skipif(os.name == "nt", reason="process groups and SIGINT are POSIX")
 @pytest.mark.skipif(
     shutil.which("jupyter", path=str(Path(sys.executable).parent)) is None,
     reason="JupyterLab is not installed in this environment",
 )
-def test_ctrl_c_on_real_jupyterlab_leaves_no_runtime_files(tmp_path):
+def test_real_lab_prints_the_url_of_the_index_and_ctrl_c_leaves_no_runtime_files(course, tmp_path):
+    """`course.py lab --no-browser` as it runs JupyterLab (set-up skipped): the URL it prints
+    serves 00_index.ipynb, and Ctrl-C stops the server with its runtime files removed."""
+    course.main(["lab", "--no-browser", "--port=0"])  # port 0: a free port, printed in the URL
+    (cmd,) = course.calls
+    cmd[0] = sys.executable
     runtime = tmp_path / "runtime"
     env = dict(os.environ, JUPYTER_RUNTIME_DIR=str(runtime), JUPYTER_CONFIG_DIR=str(tmp_path / "c"))
-    cmd = [
-        sys.executable,
-        "-m",
-        "jupyter",
-        "lab",
-        "--no-browser",
-        "--port=0",
-        f"--ServerApp.root_dir={tmp_path}",
-        "--ServerApp.token=test",
-        "--allow-root",
-    ]
     wrapper = f"import sys; sys.path.insert(0, {str(ROOT)!r}); import course; "
     wrapper += f"sys.exit(course.serve({cmd!r}))"
     proc = subprocess.Popen(
         [sys.executable, "-c", wrapper],
         stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
+        stderr=subprocess.STDOUT,  # Jupyter logs the URL on stderr
         text=True,
         env=env,
         start_new_session=True,
     )
+    lines: list[str] = []
+    reader = threading.Thread(target=lambda: lines.extend(proc.stdout), daemon=True)
+    reader.start()
     try:
         deadline = time.monotonic() + 90
-        while not list(runtime.glob("jpserver-*.json")):
-            assert proc.poll() is None, proc.communicate()
-            assert time.monotonic() < deadline, "JupyterLab did not start"
+        while not (urls := [w for line in lines for w in line.split() if "?token=" in w]):
+            assert proc.poll() is None, "".join(lines)
+            assert time.monotonic() < deadline, "JupyterLab printed no URL:\n" + "".join(lines)
             time.sleep(0.2)
-        info = json.loads(next(runtime.glob("jpserver-*.json")).read_text())
-        assert info["pid"] > 0
-        os.killpg(proc.pid, signal.SIGINT)
-        out, err = proc.communicate(timeout=60)
+        url = urls[-1]
+        with urllib.request.urlopen(url, timeout=30) as page:
+            status, html = page.status, page.read().decode()
+        started = list(runtime.glob("jpserver-*.json"))
     finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
+        _stop_lab(proc, runtime)
+        reader.join(timeout=10)
+        if not reader.is_alive():
+            proc.stdout.close()
+    assert url.split("/")[2].rsplit(":", 1)[0] in ("127.0.0.1", "localhost")
+    assert "/lab/tree/notebooks/00_index.ipynb?token=" in url, url  # not /lab?token=: Launcher
+    assert status == 200 and '"treePath": "notebooks/00_index.ipynb"' in html
+    assert started
+    out = "".join(lines)
     assert proc.returncode == 0
-    assert "Traceback" not in err and "Shut down this Jupyter server" not in out + err
+    assert "Traceback" not in out and "Shut down this Jupyter server" not in out
     assert list(runtime.glob("jpserver-*")) == []
 
 
@@ -324,6 +537,46 @@ def test_here_is_a_flag_before_the_command(course):
     assert course.use_active_env is True and course.calls[-1][-1] == "-x"
     course.main(["test"])
     assert course.use_active_env is False
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["lab", "--here"],
+        ["lab", "--port", "8899", "--here", "--no-browser"],
+        ["--here", "lab", "--here"],
+        ["test", "-x", "--here"],
+        ["refresh", "--here"],
+        ["bench", "--here", "--n", "10"],
+    ],
+)
+def test_here_after_the_command_means_the_same_and_is_not_passed_on(course, argv):
+    assert course.main(argv) == 0
+    assert course.use_active_env is True
+    assert course.calls and not any("--here" in cmd for cmd in course.calls)
+    if argv[0] == "lab":
+        assert "--no-browser" in course.calls[0] or "--no-browser" not in argv
+
+
+def test_here_before_the_command_is_kept_when_none_follows(course):
+    course.main(["--here", "lab", "--no-browser"])
+    assert course.use_active_env is True
+    course.main(["lab", "--no-browser"])
+    assert course.use_active_env is False
+
+
+def test_here_after_the_command_is_in_its_help(course, capsys):
+    with pytest.raises(SystemExit):
+        course.main(["lab", "--help"])
+    assert "--here" in capsys.readouterr().out
+
+
+def test_here_after_the_command_checks_the_active_environment(monkeypatch, capsys):
+    course = _load_course()
+    monkeypatch.setitem(course.MODULES, "course", ["no_such_module_for_the_course"])
+    monkeypatch.setattr(course, "ensure_venv", lambda: pytest.fail("--here must not make a venv"))
+    assert course.main(["lab", "--here"]) == 2
+    assert "--here: the active environment" in capsys.readouterr().err
 
 
 # --- export -----------------------------------------------------------------------------------
