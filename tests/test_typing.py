@@ -23,8 +23,8 @@ from rotlib import sym, verify
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "rotlib"
 
-# the modules whose annotations are the public API's (rotlib.plot and rotlib.exercises are not
-# typed yet; rotlib._kernels is private and trusts its arrays)
+# the modules whose annotations are the public API's (rotlib.exercises is not typed yet, rotlib.plot
+# only scanned for `object`, below; rotlib._kernels is private and trusts its arrays)
 TYPED_MODULES = [
     "__init__.py", "_conventions.py", "_validate.py", "axis_angle.py", "calculus.py",
     "euler.py", "interpolate.py", "matrices.py", "quaternion.py", "sym.py", "verify.py",
@@ -36,7 +36,12 @@ OBJECT_ALLOWED = {
     ("_validate.py", "is_real_number", "x"),  # the question is whether x is a number
     ("quaternion.py", "__eq__", "other"),  # object.__eq__'s signature
     ("sym.py", "__eq__", "other"),
+    # whether alt is a usable text alternative is the question, and a non-string gets its answer
+    ("plot/core.py", "alt_text_problem", "alt"),
 }
+# every module of rotlib.plot, found afresh so a new one is scanned too (not all its parameters are
+# annotated, so only the `object` scan applies there)
+PLOT_MODULES = sorted(f"plot/{p.name}" for p in (PACKAGE / "plot").glob("*.py"))
 
 
 def _public_callables():
@@ -113,7 +118,9 @@ def test_array_like_in_the_docstring_is_array_like_in_the_annotation(name, func)
             assert p in documented, f"{name}: {p} is {annotation} but not documented array_like"
 
 
-def _object_annotations(path: Path) -> set[tuple[str, str, str]]:
+def _object_annotations(path: Path, label: str | None = None) -> set[tuple[str, str, str]]:
+    """(label, function, parameter or "return") for each annotation that names `object`."""
+    label = path.name if label is None else label
     found = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
@@ -122,15 +129,21 @@ def _object_annotations(path: Path) -> set[tuple[str, str, str]]:
         for arg in [*a.posonlyargs, *a.args, *a.kwonlyargs, a.vararg, a.kwarg]:
             if arg is not None and arg.annotation is not None:
                 if re.search(r"\bobject\b", ast.unparse(arg.annotation)):
-                    found.add((path.name, node.name, arg.arg))
+                    found.add((label, node.name, arg.arg))
         if node.returns is not None and re.search(r"\bobject\b", ast.unparse(node.returns)):
-            found.add((path.name, node.name, "return"))
+            found.add((label, node.name, "return"))
     return found
 
 
 def test_object_annotations_only_where_anything_is_accepted():
-    found = set().union(*(_object_annotations(PACKAGE / f) for f in TYPED_MODULES))
+    scanned = TYPED_MODULES + PLOT_MODULES
+    found = set().union(*(_object_annotations(PACKAGE / f, f) for f in scanned))
     assert found - OBJECT_ALLOWED == set(), "annotate these with their real types"
+    assert OBJECT_ALLOWED <= found, "an allowed `object` is gone: drop it from OBJECT_ALLOWED"
+
+
+def test_the_object_scan_covers_rotlib_plot():
+    assert len(PLOT_MODULES) >= 10 and {"plot/__init__.py", "plot/euler.py"} <= set(PLOT_MODULES)
 
 
 def test_the_object_scan_sees_an_object_annotation(tmp_path):

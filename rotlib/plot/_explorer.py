@@ -66,7 +66,7 @@ _HIDDEN = (
 """Visually hidden, read by screen readers: the text alternative takes no room on a slide."""
 
 
-def _checked_alt(alt: object, what: str) -> str:
+def _checked_alt(alt: str, what: str) -> str:
     problem = alt_text_problem(alt)
     if problem is not None:
         raise (TypeError if not isinstance(alt, str) else ValueError)(f"{what}: {problem}")
@@ -301,7 +301,7 @@ def _animation(
     return HTML(_offline_html(anim.to_jshtml(fps=fps, default_mode="loop"), name, alt))
 
 
-def _frame_count(n: object, least: int = 2) -> int:
+def _frame_count(n: int, least: int = 2) -> int:
     """`n`, the number of frames of an animation, checked: an integer of at least `least`."""
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < least:
         raise ValueError(f"n_frames must be an integer >= {least}, got {n!r}")

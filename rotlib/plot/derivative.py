@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
+from numpy.typing import ArrayLike
 
 from .. import _validate as v
 from ..calculus import integrate_angular_velocity
@@ -131,7 +132,7 @@ def plot_spinning_frame(q0, omega, t_now: float, n_ghosts: int = 3, elev=20, azi
 
 def derivative_integration_errors(
     q0,
-    omega: Callable[[float], object],
+    omega: Callable[[float], ArrayLike],
     exact: Callable[[np.ndarray], Quaternion],
     t_end: float,
     n_steps,

@@ -29,6 +29,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
+from numpy.typing import ArrayLike, NDArray
 
 from .. import _validate as v
 from .._conventions import AXES, parse_sequence, third_axis
@@ -74,14 +75,16 @@ LOCK_TOL = 1e-9
 this, the tolerance of :func:`rotlib.matrix_to_euler`."""
 
 
-def _one_triple(angles: object) -> np.ndarray:
+def _one_triple(angles: ArrayLike) -> NDArray[np.float64]:
     a = v.as_euler_angles(angles)
     if a.shape != (3,):
         raise ValueError(f"angles must be one triple (alpha, beta, gamma), got shape {a.shape}")
     return a
 
 
-def euler_step_frames(angles: object, seq: str) -> tuple[np.ndarray, np.ndarray]:
+def euler_step_frames(
+    angles: ArrayLike, seq: str
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""The frames after each step of an Euler / Tait-Bryan sequence, and each step's axis.
 
     Parameters
@@ -145,7 +148,7 @@ def _axis_name(sq, k: int) -> str:
 
 
 def plot_euler_steps(
-    angles: object, seq: str, start: bool = True, size: float = 3.3, names=_TEX_ANGLES
+    angles: ArrayLike, seq: str, start: bool = True, size: float = 3.3, names=_TEX_ANGLES
 ):
     r"""The frames of an Euler / Tait-Bryan sequence, step by step, one panel per step.
 
@@ -291,7 +294,7 @@ def _draw_gimbal(ax, sq, ang: np.ndarray, title=None):
 
 
 def plot_gimbal(
-    angles: object,
+    angles: ArrayLike,
     seq: str = "ZXZ",
     titles=None,
     ax=None,
@@ -387,7 +390,7 @@ def _beta_range(sq) -> tuple[float, float]:
     return (0.0, np.pi) if sq.proper else (-np.pi / 2, np.pi / 2)
 
 
-def euler_explorer_state(angles: object, seq: str = "ZXZ") -> dict:
+def euler_explorer_state(angles: ArrayLike, seq: str = "ZXZ") -> dict:
     r"""The numbers behind :func:`euler_explorer`: frames, the rate map and the lock readout.
 
     Parameters
@@ -571,7 +574,7 @@ def draw_euler_explorer(fig: Figure, state: dict) -> dict:
     }
 
 
-def euler_explorer(seq: str = "ZXZ", angles: object = None) -> Explorer:
+def euler_explorer(seq: str = "ZXZ", angles: ArrayLike | None = None) -> Explorer:
     r"""Sliders α, β, γ turning a gimbal and a frame, with the gimbal lock and a readout.
 
     Parameters
@@ -703,7 +706,9 @@ def _sides_in_words(seq: str) -> str:
     )
 
 
-def euler_frame_strip(seq: str = "ZXZ", betas: object = None, alpha: float = 0.7, gamma=0.5):
+def euler_frame_strip(
+    seq: str = "ZXZ", betas: ArrayLike | None = None, alpha: float = 0.7, gamma=0.5
+):
     r"""Small multiples: the gimbal at a few β on the way to the lock, σ_min in each title.
 
     Parameters
@@ -753,7 +758,7 @@ def euler_frame_strip(seq: str = "ZXZ", betas: object = None, alpha: float = 0.7
 # --- intrinsic and extrinsic, step by step (02) ---------------------------------------------------
 
 
-def intrinsic_extrinsic_state(angles: object, seq: str = "ZXZ", step: float = 3) -> dict:
+def intrinsic_extrinsic_state(angles: ArrayLike, seq: str = "ZXZ", step: float = 3) -> dict:
     r"""The frames of the intrinsic construction and of the extrinsic one, after `step` steps.
 
     The intrinsic ``'ZXZ'`` with :math:`(\alpha, \beta, \gamma)` turns about the moving axes
@@ -909,7 +914,7 @@ def draw_intrinsic_extrinsic(fig: Figure, state: dict) -> dict:
     }
 
 
-def intrinsic_extrinsic_stepper(angles: object = None, seq: str = "ZXZ") -> Explorer:
+def intrinsic_extrinsic_stepper(angles: ArrayLike | None = None, seq: str = "ZXZ") -> Explorer:
     r"""A step slider 0 … 3: intrinsic about the moving axes beside extrinsic about the fixed ones.
 
     Parameters
@@ -965,7 +970,7 @@ def intrinsic_extrinsic_stepper(angles: object = None, seq: str = "ZXZ") -> Expl
 
 
 def intrinsic_extrinsic_animation(
-    angles: object = None,
+    angles: ArrayLike | None = None,
     seq: str = "ZXZ",
     frames_per_step: int = 3,
     fps: float = 3.0,
@@ -1011,7 +1016,9 @@ def intrinsic_extrinsic_animation(
     )
 
 
-def intrinsic_extrinsic_frame_strip(angles: object = None, seq: str = "ZXZ", size: float = 2.2):
+def intrinsic_extrinsic_frame_strip(
+    angles: ArrayLike | None = None, seq: str = "ZXZ", size: float = 2.2
+):
     """Small multiples: steps 0 … 3 in columns, the intrinsic and the extrinsic row.
 
     Returns

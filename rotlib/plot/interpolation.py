@@ -22,6 +22,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
 
 from ..axis_angle import matrix_to_axis_angle
 from ..interpolate import axis_angle_lerp, axis_angle_slerp, lerp, nlerp, slerp
@@ -68,7 +69,7 @@ INTERPOLATION_SCHEME_STYLES = {
 """Colour, line style and marker of each interpolation scheme, the same in every figure."""
 
 
-def _one_unit(q: object, name: str) -> Quaternion:
+def _one_unit(q: Quaternion, name: str) -> Quaternion:
     if not isinstance(q, Quaternion):
         raise TypeError(f"{name} must be a rotlib.Quaternion, got {type(q).__name__}")
     if q.shape != ():
@@ -78,7 +79,7 @@ def _one_unit(q: object, name: str) -> Quaternion:
     return q
 
 
-def _count(n: object, least: int) -> int:
+def _count(n: int, least: int) -> int:
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < least:
         raise ValueError(f"n must be an integer >= {least}, got {n!r}")
     return int(n)
@@ -97,7 +98,7 @@ def _scheme_names(schemes) -> list:
     return names
 
 
-def interpolation_scheme_paths(q0: Quaternion, q1: Quaternion, t: object) -> dict:
+def interpolation_scheme_paths(q0: Quaternion, q1: Quaternion, t: ArrayLike) -> dict:
     r"""Five interpolations from the rotation :math:`q_0` to :math:`q_1`, as quaternion batches.
 
     * ``"slerp"``: :func:`rotlib.slerp` (the short way);

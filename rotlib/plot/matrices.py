@@ -8,6 +8,7 @@ x / i red, y / j green, z / k blue.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .. import _validate as v
 from .core import AXIS_COLORS, draw_frame, draw_vector, new_axes
@@ -23,7 +24,7 @@ _WORLD = {"labels": ("x", "y", "z"), "colors": ("0.55",) * 3, "lw": 1.0, "alpha"
 _IJK = ("$i$", "$j$", "$k$")
 
 
-def _one_matrix(R: object, name: str) -> np.ndarray:
+def _one_matrix(R: ArrayLike, name: str) -> NDArray[np.float64]:
     M = v.as_matrices(R, name)
     if M.shape != (3, 3):
         raise ValueError(f"{name} must be one matrix of shape (3, 3), got shape {M.shape}")

@@ -21,6 +21,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+from numpy.typing import ArrayLike, NDArray
 
 from .. import _validate as v
 from .._conventions import AXES, parse_sequence
@@ -47,7 +48,7 @@ _RING_STYLES = ("-", (0, (4, 1.5)), (0, (1, 1.2)))
 """Line styles of rings 1, 2, 3 (solid, dashed, dotted): told apart without their colours."""
 
 
-def _tait_bryan(seq: object) -> tuple[int, int, int]:
+def _tait_bryan(seq: str) -> tuple[int, int, int]:
     """The axis indices of an intrinsic Tait-Bryan sequence; ValueError for anything else."""
     sq = parse_sequence(seq)
     if sq.proper or not sq.intrinsic:
@@ -58,7 +59,7 @@ def _tait_bryan(seq: object) -> tuple[int, int, int]:
     return sq.axes
 
 
-def _partial_matrices(angles: object, axes: tuple[int, int, int]) -> list[np.ndarray]:
+def _partial_matrices(angles: ArrayLike, axes: tuple[int, int, int]) -> list[NDArray[np.float64]]:
     """[I, R_i(a), R_i(a) R_j(b), R_i(a) R_j(b) R_k(c)]: the frame after 0, 1, 2, 3 rotations."""
     ang = v.as_euler_angles(angles)
     if ang.shape != (3,):
