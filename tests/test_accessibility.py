@@ -69,7 +69,7 @@ def figures(path: Path) -> list[tuple[int, dict]]:
 
 
 def animations(path: Path) -> list[tuple[int, str]]:
-    """(cell index, HTML) of every kernel-free animation (rotlib.plot.demos) a notebook shows."""
+    """(cell index, HTML) of every kernel-free animation (rotlib.plot) a notebook shows."""
     return [
         (i, "".join(out["data"]["text/html"]))
         for i, cell in enumerate(_cells(path))
