@@ -487,7 +487,9 @@ def summary(failures: list[str], judge: bool = True) -> str:
     return f"Summary: {len(failures)} target(s) FAIL{scope}: " + "; ".join(failures) + "."
 
 
-def markdown(rows, args, failures, judge: bool = True, targets=(), findings: str = "") -> str:
+def markdown(
+    rows, args, failures, judge: bool = True, targets=(), findings: str = "", where: str = ""
+) -> str:
     def line(cells):
         return "| " + " | ".join(cells) + " |"
 
@@ -508,7 +510,7 @@ def markdown(rows, args, failures, judge: bool = True, targets=(), findings: str
             f"best of {args.repeat} interleaved runs, seed {args.seed}. "
             f"{', '.join(versions)}.",
             "",
-            f"Machine: {machine()}.",
+            f"Machine: {where or machine()}.",
             "",
             line(HEADER),
             line(["---"] + ["---:"] * (len(HEADER) - 2) + [":---:"]),
@@ -570,14 +572,15 @@ def main(argv: list[str] | None = None) -> int:
     targets: list[tuple[bool, str]] = []
     rows, failures = build_rows(ops, import_time, heavy, judge, targets)
 
-    print(f"Machine: {machine()}")
+    where = machine()
+    print(f"Machine: {where}")
     print_table(rows)
     print()
     print(summary(failures, judge))
     print("\n".join(target_lines(targets)))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     findings = FINDINGS.read_text(encoding="utf-8") if FINDINGS.exists() else ""
-    text = markdown(rows, args, failures, judge, targets, findings if judge else "")
+    text = markdown(rows, args, failures, judge, targets, findings if judge else "", where)
     args.out.write_text(text, encoding="utf-8")
     print(f"written to {args.out}")
     return 0

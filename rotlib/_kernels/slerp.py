@@ -81,17 +81,9 @@ def _arc(h, k, cos, sign, antipodal, a0, a1, tmp, shortest):
     # |a1 - a0|^2 and |a1 + a0|^2 (sign-flipping a1 swaps them)
     for n in range(a0.shape[1]):
         _sub(a1[:, n], a0[:, n], out=c)
-        if n:
-            _mul(c, c, out=c)
-            _add(dd, c, out=dd)
-        else:
-            _mul(c, c, out=dd)
+        _add_square(dd, c, c, first=n == 0)
         _add(a1[:, n], a0[:, n], out=c)
-        if n:
-            _mul(c, c, out=c)
-            _add(ss, c, out=ss)
-        else:
-            _mul(c, c, out=ss)
+        _add_square(ss, c, c, first=n == 0)
     if shortest:  # a0 . a1 < 0 exactly when |a1 + a0| < |a1 - a0|
         np.less(ss, dd, out=sign)
         np.minimum(dd, ss, out=c)
@@ -141,16 +133,22 @@ def _points(out, a0, a1, h, k, cos, sign, t, tmp):
     # Renormalise: near-antipodal endpoints (sin Omega ~ 1e-10) make w0 a0 + w1 a1 a difference
     # of two large, nearly opposite vectors, whose length is off by ~1e-16 / sin(Omega).
     for n in range(out.shape[1]):
-        if n:
-            _mul(out[:, n], out[:, n], out=tau)
-            _add(p, tau, out=p)
-        else:
-            _mul(out[:, 0], out[:, 0], out=p)
+        _add_square(p, out[:, n], tau, first=n == 0)
     np.sqrt(p, out=p)
     np.copyto(p, 1.0, where=p == 0)  # exactly antipodal at t = 1/2: replaced by the caller
     _div(1.0, p, out=p)
     for n in range(out.shape[1]):
         _mul(out[:, n], p, out=out[:, n])
+
+
+def _add_square(total, x, scratch, first):
+    """``total = x^2`` for the first component, else ``total += x^2`` (through `scratch`,
+    which may be `x` itself when x is not needed again)."""
+    if first:
+        _mul(x, x, out=total)
+    else:
+        _mul(x, x, out=scratch)
+        _add(total, scratch, out=total)
 
 
 def _arc_block(arc, a0, a1, tmp, shortest):
