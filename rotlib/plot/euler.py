@@ -33,6 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .. import _validate as v
 from .._conventions import AXES, parse_sequence, third_axis
+from .._tolerances import GIMBAL_LOCK_TOL
 from ..axis_angle import axis_angle_to_matrix
 from ..euler import euler_to_matrix, gimbal_map
 from ..matrices import rot_axis
@@ -70,9 +71,10 @@ ANGLE_NAMES = ("α", "β", "γ")
 
 _TEX_ANGLES = (r"\alpha", r"\beta", r"\gamma")
 
-LOCK_TOL = 1e-9
+LOCK_TOL = GIMBAL_LOCK_TOL
 """A configuration counts as locked when |sin β| (proper Euler) or |cos β| (Tait-Bryan) is below
-this, the tolerance of :func:`rotlib.matrix_to_euler`."""
+this: rotlib's one lock tolerance (``rotlib._tolerances.GIMBAL_LOCK_TOL``), the one of
+:func:`rotlib.matrix_to_euler`."""
 
 
 def _one_triple(angles: ArrayLike) -> NDArray[np.float64]:
