@@ -55,7 +55,10 @@ QUICK_SKIP = {
     "tests/test_benchmark_smoke.py": "runs the benchmark script",
 }
 QUICK_MARKER = "slow"
-QUICK_WORKERS = 2  # pytest-xdist processes; each notebook runs whole on one of them
+# the whole suite and --quick run on pytest-xdist processes, in units (tests/_shared.py: a test
+# file, or a notebook, whole on one worker; the longest first); a narrowed run is one process
+WORKERS = 2
+XDIST = ["-n", str(WORKERS), "--dist", "loadgroup", "--no-loadscope-reorder"]
 # what each extra must make importable, for --here (the active environment is used as it is)
 MODULES = {
     "course": ["jupyterlab", "jupyterlab_rise", "ipywidgets", "ipykernel"],
@@ -314,18 +317,18 @@ def lint_targets(paths: list[str]) -> list[str]:
 
 def pytest_command(args: argparse.Namespace, paths: list[str], options: list[str]) -> list[str]:
     """pytest's arguments for `course.py test`: the paths (the whole suite if none), strict
-    nbval, and for --quick the skips and the workers."""
+    nbval, the workers (not for a narrowed run), and for --quick the skips."""
     targets = paths or ["tests", "rotlib", *map(str, sorted(NOTEBOOKS.glob("*.ipynb")))]
     nbval = ["--nbval", "--nbval-sanitize-with", str(ROOT / "tools" / "nbval_sanitize.cfg")]
+    # nbval's cells share their notebook's kernel: a notebook is one unit (tests/_shared.py)
+    workers = XDIST if args.quick or not paths else []
     quick = []
     if args.quick:
         # --ignore only narrows a folder it is under: a file named on the command line still runs
         quick += [f"--ignore={ROOT / path}" for path in QUICK_SKIP]
         quick += ["-m", f"not {QUICK_MARKER}"]
-        # nbval's cells share their notebook's kernel: one worker per file (nbval's README)
-        quick += ["-n", str(QUICK_WORKERS), "--dist", "loadscope"]
     # the user's options last: theirs win (pytest keeps the last -m, -n)
-    return [*targets, *nbval, *quick, "--durations=15", *options]
+    return [*targets, *nbval, *workers, *quick, "--durations=15", *options]
 
 
 def cmd_test(args: argparse.Namespace) -> int:
@@ -468,7 +471,7 @@ def parser() -> argparse.ArgumentParser:
     test.add_argument(
         "--quick",
         action="store_true",
-        help=f"the unit tests, doctests and strict nbval of the notebooks on {QUICK_WORKERS} "
+        help=f"the unit tests, doctests and strict nbval of the notebooks on {WORKERS} "
         "processes, without the browser, hub, website, editions, handouts, release, refresh and "
         f"benchmark tests and those marked {QUICK_MARKER!r}: about 2 minutes instead of 10, for "
         "a student or author who changed a notebook or rotlib",

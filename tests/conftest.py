@@ -13,6 +13,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import _shared
 import numpy as np
 import pytest
 from _reference import EDGE_ROTVECS, N_RANDOM, SEED, scipy_random
@@ -55,9 +56,32 @@ def sp_all(sp_random, sp_edges) -> Rotation:
 @pytest.fixture(scope="session")
 def editions(tmp_path_factory) -> dict[str, Path]:
     """One full `course.py build` (student, site, instructor) into a temporary folder, with a
-    repository and a hub given (so that the site has its launch links): {edition: folder}.
+    repository and a hub given (so that the site has its launch links), once per run however
+    many workers ask (tests/_shared.py; the tests only read it): {edition: folder}.
     ROTLIB_EDITIONS=student,instructor builds only those (for a quick local run)."""
     import _editions
 
     only = tuple(os.environ.get("ROTLIB_EDITIONS", ",".join(_editions.ed.EDITIONS)).split(","))
-    return _editions.build(tmp_path_factory.mktemp("editions"), only)
+    folder = _shared.once(
+        tmp_path_factory, "editions-" + "-".join(only), lambda out: _editions.build(out, only)
+    )
+    return {e: folder / e for e in _editions.ed.EDITIONS if (folder / e).is_dir()}
+
+
+# --- spreading the run over pytest-xdist's workers (tests/_shared.py) ---------------------------
+
+
+def pytest_collection_modifyitems(config, items):
+    """With ``--dist loadgroup``: every test without an xdist_group mark joins its file's unit,
+    and the units go longest first."""
+    # (on a worker, xdist has set dist to "no" and says loadgroup apart)
+    if not getattr(config.option, "loadgroup", False):
+        return
+    groups = []
+    for item in items:
+        marks = [m.args[0] for m in item.iter_markers("xdist_group") if m.args]
+        if not marks:
+            marks = [_shared.unit(item.nodeid)]
+            item.add_marker(pytest.mark.xdist_group(marks[0]))
+        groups.append("_".join(sorted(marks)))
+    items[:] = [items[i] for i in _shared.order(groups)]

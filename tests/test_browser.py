@@ -48,17 +48,16 @@ from __future__ import annotations
 import itertools
 import json
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 import _axe
 import _browser_js as js
+import _shared
 import pytest
-from _browser import CHROMIUM, NOTEBOOKS, ROOT, Chromium, LabServer, stop_group
+from _browser import CHROMIUM, NOTEBOOKS, ROOT, Chromium, LabServer
 
 pytestmark = pytest.mark.skipif(
     not CHROMIUM.exists(),
@@ -131,37 +130,32 @@ def notes_cells(path: Path) -> int:
 
 
 @pytest.fixture(scope="module")
-def export_job():
-    """`tools/export_notebooks.py` into a temporary folder, started at once in the background (it
-    runs while the first notebooks run in the browser); `.result()` waits for it. The command's own
-    output folder, build/export/, is left to the user."""
-    out = Path(tempfile.mkdtemp(prefix="rotlib-export-"))
-    log = out.with_suffix(".log")
-    with open(log, "wb") as f:
-        proc = subprocess.Popen(
-            [sys.executable, str(ROOT / "tools" / "export_notebooks.py"), "--out", str(out)],
-            stdout=f,
-            stderr=subprocess.STDOUT,
-            stdin=subprocess.DEVNULL,
-            cwd=ROOT,
-            start_new_session=True,
-        )
+def export_job(tmp_path_factory):
+    """`tools/export_notebooks.py` into a temporary folder, run once for the whole run however
+    many workers ask (tests/_shared.py); `.result()` is that folder. The command's own output
+    folder, build/export/, is left to the user."""
+
+    def export(out: Path) -> None:
+        try:
+            proc = subprocess.run(
+                [sys.executable, str(ROOT / "tools" / "export_notebooks.py"), "--out", str(out)],
+                capture_output=True,
+                text=True,
+                stdin=subprocess.DEVNULL,
+                cwd=ROOT,
+                timeout=300,
+            )
+        except subprocess.TimeoutExpired:
+            pytest.fail("the export took more than 300 s")
+        assert proc.returncode == 0, f"export failed: {(proc.stdout + proc.stderr)[-3000:]}"
+
+    out = _shared.once(tmp_path_factory, "export", export)
 
     class Job:
         def result(self) -> Path:
-            try:
-                code = proc.wait(timeout=300)
-            except subprocess.TimeoutExpired:
-                pytest.fail("the export took more than 300 s")
-            assert code == 0, f"export failed: {log.read_text(errors='replace')[-3000:]}"
             return out
 
-    try:
-        yield Job()
-    finally:
-        stop_group(proc, wait_s=5.0)
-        shutil.rmtree(out, ignore_errors=True)
-        log.unlink(missing_ok=True)
+    return Job()
 
 
 @pytest.fixture(scope="module")
@@ -584,7 +578,10 @@ def _offline_context(browser, missing: list[str] | None = None):
 # --- the test: per notebook, the three interleaved (Run All runs while the slides are measured) --
 
 
-@pytest.mark.parametrize("name", NOTEBOOK_FILES)
+# each notebook a unit of work of its own: the notebooks are spread over the workers
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=pytest.mark.xdist_group(f"browser {n}")) for n in NOTEBOOK_FILES]
+)
 def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, name):
     _budget()
     report: dict[str, list[str]] = {}

@@ -145,14 +145,26 @@ def test_quick_runs_the_unit_tests_and_strict_nbval_without_the_slow_files(cours
     marker = pytest_cmd.index("-m", 3)  # after `python -m pytest`
     assert pytest_cmd[marker + 1] == f"not {course.QUICK_MARKER}" == "not slow"
     workers = pytest_cmd.index("-n")
-    assert pytest_cmd[workers + 1 : workers + 4] == ["2", "--dist", "loadscope"]
+    assert pytest_cmd[workers + 1 : workers + 5] == [
+        "2",
+        "--dist",
+        "loadgroup",
+        "--no-loadscope-reorder",
+    ]
 
 
-def test_the_full_run_keeps_everything_on_one_process(course):
+def test_the_full_run_runs_everything_on_the_workers(course):
     course.main(["test"])
     pytest_cmd = course.calls[-1]
     options = pytest_cmd[3:]  # after `python -m pytest`
-    assert not [c for c in options if c.startswith("--ignore") or c in ("-m", "-n", "--dist")]
+    assert not [c for c in options if c.startswith("--ignore") or c == "-m"]
+    assert options[options.index("-n") :][:5] == course.XDIST
+
+
+def test_a_narrowed_run_is_one_process(course, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    course.main(["test", "tests/test_sym.py"])
+    assert "-n" not in course.calls[-1] and "--dist" not in course.calls[-1]
 
 
 def test_quick_takes_paths_and_the_users_options_win(course, monkeypatch):
@@ -162,7 +174,7 @@ def test_quick_takes_paths_and_the_users_options_win(course, monkeypatch):
     assert ruff[4:] == [str(ROOT / "notebooks" / "05_quaternion_algebra.ipynb")]
     assert pytest_cmd[3:4] == [str(ROOT / "notebooks" / "05_quaternion_algebra.ipynb")]
     assert pytest_cmd[-4:] == ["-m", "", "-n", "0"]  # pytest keeps the last of each
-    assert pytest_cmd.index("loadscope") < len(pytest_cmd) - 4
+    assert pytest_cmd.index("loadgroup") < len(pytest_cmd) - 4
 
 
 def test_quick_is_named_in_the_help_and_the_readme(course, capsys):

@@ -196,14 +196,22 @@ def test_every_exercise_in_the_student_edition_waits_for_an_answer(editions):
     assert total == source_exercises and total >= 27
 
 
-def test_the_student_edition_passes_strict_nbval(editions):
-    notebooks = [str(p) for p in student_notebooks(editions)]
+# each notebook a unit of work of its own: the notebooks are spread over the workers
+@pytest.mark.parametrize(
+    "name",
+    [
+        pytest.param(p.name, marks=pytest.mark.xdist_group(f"student nbval {p.name}"))
+        for p in SOURCES
+    ],
+)
+def test_the_student_edition_passes_strict_nbval(editions, name):
+    notebook = editions["student"] / "notebooks" / name
     run = subprocess.run(
         [
             sys.executable,
             "-m",
             "pytest",
-            *notebooks,
+            str(notebook),
             "--nbval",
             "--nbval-sanitize-with",
             str(ROOT / "tools" / "nbval_sanitize.cfg"),
@@ -220,7 +228,8 @@ def test_the_student_edition_passes_strict_nbval(editions):
     )
     tail = run.stdout[-3000:] + run.stderr[-2000:]
     assert run.returncode == 0, tail
-    assert re.search(r"\b\d{3,} passed\b", run.stdout), tail
+    cells = sum(c["cell_type"] == "code" for c in json.loads(notebook.read_text())["cells"])
+    assert re.search(rf"\b{cells} passed\b", run.stdout), tail
 
 
 # --- the instructor's edition -------------------------------------------------------------------

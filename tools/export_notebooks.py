@@ -32,11 +32,13 @@ from __future__ import annotations
 
 import argparse
 import html
+import os
 import re
 import shutil
 import subprocess
 import sys
 import tarfile
+import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -144,14 +146,19 @@ def npm_tarballs(
                 "(install Node.js, or copy the tarballs there)"
             )
         print("+ npm pack", " ".join(missing), flush=True)
-        proc = subprocess.run(
-            [npm, "pack", "--silent", "--pack-destination", str(cache), *missing],
-            capture_output=True,
-            text=True,
-            timeout=300,
-        )
-        if proc.returncode != 0:
-            raise ExportError(f"npm pack failed: {proc.stderr.strip()[-500:]}")
+        # packed beside the cache, then moved in whole: a process reading the cache meanwhile
+        # (the tests run on two) sees a tarball complete or not at all
+        with tempfile.TemporaryDirectory(dir=cache, prefix=".pack-") as tmp:
+            proc = subprocess.run(
+                [npm, "pack", "--silent", "--pack-destination", tmp, *missing],
+                capture_output=True,
+                text=True,
+                timeout=300,
+            )
+            if proc.returncode != 0:
+                raise ExportError(f"npm pack failed: {proc.stderr.strip()[-500:]}")
+            for tgz in Path(tmp).glob("*.tgz"):
+                os.replace(tgz, cache / tgz.name)
         still = [n for n, v in packages.items() if not list(cache.glob(f"{n}-{v}*.tgz"))]
         if still:
             raise ExportError(f"npm pack did not write {', '.join(still)} into {cache}")
