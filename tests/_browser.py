@@ -58,11 +58,16 @@ LAB_SETTINGS = {
 
 
 class LabServer:
-    """`jupyter lab` on 127.0.0.1 with a token, serving a private copy of notebooks/."""
+    """`jupyter lab` on 127.0.0.1 with a token, serving private copies of notebook folders:
+    ``copies`` is {name: folder} (a name alone copies notebooks/)."""
 
-    def __init__(self, python: str = sys.executable, copies: tuple[str, ...] = ("notebooks",)):
+    def __init__(
+        self,
+        python: str = sys.executable,
+        copies: tuple[str, ...] | dict[str, Path] = ("notebooks",),
+    ):
         self.python = python
-        self.copies = copies
+        self.copies = copies if isinstance(copies, dict) else dict.fromkeys(copies, NOTEBOOKS)
         self.tmp = Path(tempfile.mkdtemp(prefix="rotlib-browser-"))
         self.root = self.tmp / "course"
         self.token = secrets.token_hex(16)
@@ -84,9 +89,9 @@ class LabServer:
         )
 
     def start(self) -> LabServer:
-        for name in self.copies:  # e.g. one copy to run, one to show as slides
+        for name, folder in self.copies.items():  # e.g. one copy to run, one to show as slides
             shutil.copytree(
-                NOTEBOOKS,
+                folder,
                 self.root / name,
                 ignore=shutil.ignore_patterns(".ipynb_checkpoints", "*.md"),
             )
@@ -102,7 +107,6 @@ class LabServer:
             JUPYTER_RUNTIME_DIR=str(self.tmp / "runtime"),
             JUPYTER_CONFIG_DIR=str(self.tmp / "config"),
             JUPYTER_DATA_DIR=str(self.tmp / "data"),  # its own notebook-signing secret
-            PYTHONWARNINGS="ignore",
             MPLBACKEND="module://matplotlib_inline.backend_inline",
         )
         env.pop("JUPYTER_TOKEN", None)

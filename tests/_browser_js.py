@@ -89,6 +89,18 @@ NOTEBOOK_PROBLEMS = r"""
 }
 """
 
+# After Run All: the outputs of every code cell as the notebook would store them (JupyterLab's
+# model), without the data nbval does not compare (images: megabytes of base64).
+CODE_OUTPUTS = r"""
+(skip) => window.jupyterapp.shell.currentWidget.content.widgets
+  .filter(w => w.model.type === 'code')
+  .map(w => (w.model.toJSON().outputs || []).map(o => {
+    const out = JSON.parse(JSON.stringify(o));
+    for (const mime of skip) if (out.data && mime in out.data) out.data[mime] = '';
+    return out;
+  }))
+"""
+
 # RISE: the slide sections, and the notes attached to them.
 SLIDESHOW_STRUCTURE = r"""
 () => {

@@ -25,21 +25,21 @@ try:
 except ImportError:  # Windows: no lock, so no sharing; each worker builds its own
     fcntl = None
 
-# Rough seconds a unit takes on 2 cores, measured with `--durations`; only the order of the work
-# depends on them (a wrong figure makes a run slower, never wrong). Units not named take about
-# DEFAULT_S per test.
+# Rough seconds a unit takes on 2 busy cores (a full run's --junitxml, summed per unit); only the
+# order of the work depends on them (a wrong figure makes a run slower, never wrong). Units not
+# named take about DEFAULT_S per test.
 UNIT_S = {
-    "tests/test_editions.py": 60.0,
-    "tests/test_site.py": 90.0,
-    "tests/test_hub.py": 65.0,
-    "tests/test_handouts.py": 65.0,
-    "tests/test_plot_demos.py": 40.0,
-    "tests/test_release.py": 22.0,
-    "tests/test_refresh.py": 11.0,
+    "tests/test_site.py": 180.0,
+    "tests/test_hub.py": 80.0,
+    "tests/test_handouts.py": 75.0,
+    "tests/test_plot_demos.py": 45.0,
+    "tests/test_editions.py": 30.0,
+    "tests/test_release.py": 25.0,
+    "tests/test_refresh.py": 10.0,
 }
 PREFIX_S = {  # units named by their first words: {prefix: seconds}
-    "browser ": 70.0,
-    "student nbval ": 12.0,
+    "browser ": 110.0,
+    "student nbval ": 15.0,
     "notebooks/": 10.0,
 }
 DEFAULT_S = 0.05

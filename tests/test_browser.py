@@ -2,13 +2,16 @@
 instructor and a student see them (issue 8).
 
 A JupyterLab server (127.0.0.1, with a token, user settings of its own: no windowed rendering)
-serves two temporary copies of notebooks/ (one to run, one to show as slides; the page
-autosaves); Debian's headless Chromium, started here and driven through Playwright over CDP,
-then for every notebook, with Run All going on while the slides and exports are checked:
+serves two temporary copies: the student edition's notebooks (tools/editions.build_student, to
+run, as a student does; the page autosaves) and notebooks/ (to show as slides, as an instructor
+does); Debian's headless Chromium, started here and driven through Playwright over CDP, then for
+every notebook, with Run All going on while the slides and exports are checked:
 
-* opens it in JupyterLab, restarts the kernel and runs all cells, and checks that no cell shows an
-  error or stderr, that the mathematics was rendered (no raw ``$$``, ``\\begin`` or ``\\frac`` in
-  rendered markdown, every LaTeX output typeset), and that no worked solution shows an answer;
+* opens its student edition in JupyterLab, restarts the kernel and runs all cells, and checks that
+  no cell shows an error or stderr, that the mathematics was rendered (no raw ``$$``, ``\\begin``
+  or ``\\frac`` in rendered markdown, every LaTeX output typeset), that no worked solution shows
+  an answer, and that every code cell's outputs equal the stored ones as strict nbval compares
+  them (tests/_outputs.py; so this is the student edition's strict nbval run, in JupyterLab);
 * opens its slideshow (jupyterlab-rise) at 1280x720 with all fragments shown, and checks that the
   number of slides matches the notebook's slideshow metadata, that nothing a reader would see is
   cut off at any edge of the slide (see below), that body text is at least 20 px and code at
@@ -34,8 +37,8 @@ within [0, 1280] x [0, 720] of the window (the deck: its scaled 1280x720 slide),
 side. Speaker notes and what the slideshow hides are left out. A failure names every such slide
 with its worst overflow and the text that reaches out (js.FIT).
 
-Screenshots go to build/screenshots/ (git-ignored): JupyterLab after Run All, the first subslide
-of every slide and every one that cuts content off (all slides with ROTLIB_ALL_SCREENSHOTS=1), the
+Screenshots go to build/screenshots/ (git-ignored): JupyterLab after Run All, the first slide and
+every one that cuts content off (every slide with ROTLIB_ALL_SCREENSHOTS=1), the
 exported page, the deck's first two slides and every deck slide that cuts content off. The
 per-notebook summary line (slides, how many cut content off, font sizes, line length, notes,
 timings) is printed with `pytest -s`. The server and Chromium are stopped by the process ids this
@@ -55,6 +58,8 @@ from pathlib import Path
 
 import _axe
 import _browser_js as js
+import _editions
+import _outputs
 import _shared
 import pytest
 from _browser import CHROMIUM, NOTEBOOKS, ROOT, Chromium, LabServer
@@ -81,7 +86,7 @@ BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "1200"))
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
 MATHJAX_S = 180.0  # MathJax 2 on an exported page or deck (it waits for a font it lacks)
 _START: list[float] = []  # when the first browser check began
-# screenshots of the slideshow: the first of each slide and every overflowing one; all with
+# screenshots of the slideshow: the first slide and every overflowing one; all with
 # ROTLIB_ALL_SCREENSHOTS=1 (each costs about 0.2 s)
 ALL_SHOTS = os.environ.get("ROTLIB_ALL_SCREENSHOTS", "") not in ("", "0")
 
@@ -159,8 +164,13 @@ def export_job(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def lab():
-    server = LabServer(python=sys.executable, copies=("notebooks", "slides"))
+def lab(tmp_path_factory):
+    # the student edition to run (what a student opens; `course.py build`'s student part, a
+    # second or so), the full notebooks to show as slides (what an instructor presents)
+    student = tmp_path_factory.mktemp("student")
+    _editions.ed.build_student(student, progress=lambda line: None)
+    copies = {"student": student / "notebooks", "slides": NOTEBOOKS}
+    server = LabServer(python=sys.executable, copies=copies)
     try:
         server.start()
         server.trust("slides")  # the slideshow copy, as an instructor's trusted notebooks
@@ -253,7 +263,7 @@ def _wait(page, fn: str, ok, timeout_s: float, what: str, arg=None):
 
 
 def start_run_all(lab, page, name: str) -> None:
-    page.goto(f"{lab.url}/lab/tree/notebooks/{name}?reset&token={lab.token}")
+    page.goto(f"{lab.url}/lab/tree/student/{name}?reset&token={lab.token}")
     _wait(
         page,
         js.NOTEBOOK_STATE,
@@ -264,7 +274,7 @@ def start_run_all(lab, page, name: str) -> None:
     page.evaluate(js.RESTART_RUN_ALL)  # returns at once; the kernel restarts and runs meanwhile
 
 
-def finish_run_all(page, name: str) -> list[str]:
+def finish_run_all(lab, page, name: str) -> list[str]:
     page.bring_to_front()
     _wait(
         page,
@@ -288,7 +298,28 @@ def finish_run_all(page, name: str) -> list[str]:
         page.wait_for_timeout(300)
         result = page.evaluate(js.NOTEBOOK_PROBLEMS)
     _shot(page, f"lab-{Path(name).stem}.jpg")
-    return result["problems"]
+    return result["problems"] + output_problems(lab.root / "student" / name, page)
+
+
+def output_problems(stored: Path, page) -> list[str]:
+    """The code cells whose outputs after Run All (JupyterLab's notebook model) differ from those
+    stored in the notebook, compared as strict nbval compares them (tests/_outputs.py: its skips,
+    sanitizers and markers; images are not compared, so they are left out of the transfer)."""
+    nb = json.loads(stored.read_text(encoding="utf-8"))
+    cells = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    got = page.evaluate(js.CODE_OUTPUTS, list(_outputs.SKIP_COMPARE))
+    if len(got) != len(cells):
+        return [f"JupyterLab shows {len(got)} code cells, the notebook has {len(cells)}"]
+    problems, compare = [], _outputs.Cell()
+    for n, (cell, outputs) in enumerate(zip(cells, got, strict=True)):
+        opts = _outputs.options(cell)
+        if opts.get("skip") or not opts["check"] or cell.get("execution_count") is None:
+            continue
+        why = compare.differences(outputs, cell.get("outputs", []))
+        if why:
+            problems.append(f"code cell {n + 1}: outputs differ from the stored ones: {why}")
+        compare.comparison_traceback.clear()
+    return problems
 
 
 # --- 2. the slideshow ---------------------------------------------------------------------------
@@ -336,7 +367,7 @@ def check_slideshow(lab, page, name: str) -> tuple[list[str], list[str], str]:
             over = m["fit"]["over"] > FIT_TOL_PX
             if over:
                 overflow.append(describe_cut(h, v, m["fit"]))
-            if over or v == 0 or ALL_SHOTS:
+            if over or (h, v) == (0, 0) or ALL_SHOTS:
                 _shot(page, f"slides-{Path(name).stem}-{h:02d}-{v:02d}.jpg")
             if v == 0 and h < RISE_AXE_SLIDES:
                 for violation in _axe.run(page, js.PRESENT, disabled=tuple(RISE_AXE_UPSTREAM)):
@@ -618,7 +649,7 @@ def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, na
         times["slides"] = time.monotonic() - t0
         if started:
             try:
-                report["JupyterLab"] = finish_run_all(lab_page, name)
+                report["JupyterLab"] = finish_run_all(lab, lab_page, name)
                 if not report["JupyterLab"]:
                     report["JupyterLab"] = check_demos_lab(lab_page)
             except Timeout as exc:

@@ -196,6 +196,13 @@ def test_every_exercise_in_the_student_edition_waits_for_an_answer(editions):
     assert total == source_exercises and total >= 27
 
 
+# With Chromium, tests/test_browser.py runs each student notebook in JupyterLab and compares its
+# outputs with the stored ones as strict nbval does (tests/_outputs.py); without it, this does.
+@pytest.mark.skipif(
+    Path("/usr/bin/chromium").exists(),
+    reason="tests/test_browser.py runs the student edition in JupyterLab and compares its outputs "
+    "as strict nbval does",
+)
 # each notebook a unit of work of its own: the notebooks are spread over the workers
 @pytest.mark.parametrize(
     "name",
