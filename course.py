@@ -41,7 +41,7 @@ EXPORT_DIR = ROOT / "build" / "export"
 PYTHON_MIN = (3, 11)
 MARKER = ".made-by-course-py"  # in a venv that course.py made, and so may rebuild
 SHUTDOWN_WAIT_S = 30.0
-# `test --quick` (the unit tests, doctests and strict nbval, in about 2 minutes on 2 cores) leaves
+# `test --quick` (the unit tests, doctests and strict nbval, in about 80 s on 2 cores) leaves
 # out these files, which start a browser or a hub, build the editions or run a tool end to end
 # (the full `test` and CI run them), and the tests marked QUICK_MARKER (pyproject.toml has it)
 QUICK_SKIP = {
@@ -473,7 +473,7 @@ def parser() -> argparse.ArgumentParser:
         action="store_true",
         help=f"the unit tests, doctests and strict nbval of the notebooks on {WORKERS} "
         "processes, without the browser, hub, website, editions, handouts, release, refresh and "
-        f"benchmark tests and those marked {QUICK_MARKER!r}: about 2 minutes instead of 10, for "
+        f"benchmark tests and those marked {QUICK_MARKER!r}: about 80 s instead of 9 min, for "
         "a student or author who changed a notebook or rotlib",
     )
     refresh = command(

@@ -394,6 +394,9 @@ def animations():
 EXPECTED_FRAMES = {"euler": 13, "tait_bryan": 13, "steps": 11, "slerp": 13, "integrator": 11}
 
 
+# drawing the five animations takes about 20 s: not in `test --quick`, where the notebooks still
+# draw them under strict nbval (which does not compare them: nbval-ignore-output)
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(EXPECTED_FRAMES))
 def test_animation_is_offline_small_and_complete(animations, name):
     html = animations[name]
@@ -434,6 +437,7 @@ def test_animation_is_accessible(animations, name):
         assert re.search(rf'<label for="{rid}">\w+</label>', html), radio
 
 
+@pytest.mark.slow  # the five animations (see above)
 def test_animations_have_their_own_alts(animations):
     alts = {
         k: unescape(re.search(r'<p class="rotlib-alt"[^>]*>([^<]+)</p>', h).group(1))
