@@ -59,15 +59,11 @@ LAB_SETTINGS = {
 
 class LabServer:
     """`jupyter lab` on 127.0.0.1 with a token, serving private copies of notebook folders:
-    ``copies`` is {name: folder} (a name alone copies notebooks/)."""
+    ``copies`` is {name in the server's root: folder to copy}."""
 
-    def __init__(
-        self,
-        python: str = sys.executable,
-        copies: tuple[str, ...] | dict[str, Path] = ("notebooks",),
-    ):
+    def __init__(self, copies: dict[str, Path], python: str = sys.executable):
         self.python = python
-        self.copies = copies if isinstance(copies, dict) else dict.fromkeys(copies, NOTEBOOKS)
+        self.copies = copies
         self.tmp = Path(tempfile.mkdtemp(prefix="rotlib-browser-"))
         self.root = self.tmp / "course"
         self.token = secrets.token_hex(16)

@@ -135,10 +135,10 @@ def notes_cells(path: Path) -> int:
 
 
 @pytest.fixture(scope="module")
-def export_job(tmp_path_factory):
-    """`tools/export_notebooks.py` into a temporary folder, run once for the whole run however
-    many workers ask (tests/_shared.py); `.result()` is that folder. The command's own output
-    folder, build/export/, is left to the user."""
+def exports(tmp_path_factory) -> Path:
+    """The folder `tools/export_notebooks.py` wrote, run once for the whole run however many
+    workers ask (tests/_shared.py). The command's own output folder, build/export/, is left to
+    the user."""
 
     def export(out: Path) -> None:
         try:
@@ -154,13 +154,7 @@ def export_job(tmp_path_factory):
             pytest.fail("the export took more than 300 s")
         assert proc.returncode == 0, f"export failed: {(proc.stdout + proc.stderr)[-3000:]}"
 
-    out = _shared.once(tmp_path_factory, "export", export)
-
-    class Job:
-        def result(self) -> Path:
-            return out
-
-    return Job()
+    return _shared.once(tmp_path_factory, "export", export)
 
 
 @pytest.fixture(scope="module")
@@ -613,7 +607,7 @@ def _offline_context(browser, missing: list[str] | None = None):
 @pytest.mark.parametrize(
     "name", [pytest.param(n, marks=pytest.mark.xdist_group(f"browser {n}")) for n in NOTEBOOK_FILES]
 )
-def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, name):
+def test_notebook_in_a_real_browser(lab, browser, shared_context, exports, name):
     _budget()
     report: dict[str, list[str]] = {}
     t0 = time.monotonic()
@@ -632,7 +626,7 @@ def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, na
         open_slideshow(lab, slides_page, name)
         deck_cut: list[str] = []
         try:
-            report["exports"], deck_cut = check_exports(browser, export_job.result(), name)
+            report["exports"], deck_cut = check_exports(browser, exports, name)
         except Timeout as exc:
             report["exports"] = [str(exc)]
         times["exports"] = time.monotonic() - t0
@@ -675,9 +669,9 @@ def test_notebook_in_a_real_browser(lab, browser, shared_context, export_job, na
     assert not overflow, cut
 
 
-def test_export_index_in_a_browser(browser, export_job):
+def test_export_index_in_a_browser(browser, exports):
     """The exports' index.html: axe finds nothing, and each link says what it opens."""
-    out = export_job.result()
+    out = exports
     missing: list[str] = []
     ctx, blocked = _offline_context(browser, missing)
     try:
