@@ -22,6 +22,5 @@ dependencies:
   - scipy>=1.17.1
   - pip:
       - jupyterlab-rise>=0.43
-      - jupyter-server-mathjax>=0.2.6,<0.3
       - nbgitpuller>=1.3
       - -e .

@@ -308,14 +308,14 @@ MEASURE_SLIDE = (
 )
 
 # The exported deck's reveal.js (nbconvert loads it through require.js, as an anonymous module
-# named by its URL) and a promise that MathJax 2 has done what is queued: [Reveal, settled].
+# named by its URL) and a promise that MathJax 3 has typeset the deck: [Reveal, settled].
 DECK = r"""
 (() => {
   const url = Array.from(document.scripts).map(s => s.textContent.match(/"([^"]*reveal\.js\/dist\/reveal\.js)"/))
     .filter(Boolean).map(m => m[1])[0];
   const Reveal = window.Reveal || (url && window.require && window.require(url));
-  const hub = window.MathJax && window.MathJax.Hub;
-  return [Reveal, () => new Promise(done => (hub ? hub.Queue([done]) : done()))];
+  const startup = window.MathJax && window.MathJax.startup;
+  return [Reveal, () => (startup && startup.promise) || Promise.resolve()];
 })()
 """
 
@@ -351,19 +351,22 @@ async () => {
 """
 )
 
-# An exported page (nbconvert, MathJax 2): raw TeX left outside MathJax's own elements.
+# An exported page or deck (nbconvert, MathJax 3): raw TeX left outside MathJax's own elements,
+# once MathJax's first typeset is done (`mathjax`: MathJax has started; `pending`: it has not).
 EXPORT_STATE = r"""
-() => {
+async () => {
+  const startup = window.MathJax && window.MathJax.startup;
+  const started = !!(startup && startup.promise);
+  if (started) await startup.promise;
   const c = document.body.cloneNode(true);
-  c.querySelectorAll('.MathJax, .MathJax_Display, .MathJax_Preview, .MathJax_CHTML, script, code, pre, style, .MJX_Assistive_MathML, .jp-OutputArea-output[data-mime-type="text/plain"]').forEach(e => e.remove());
+  c.querySelectorAll('mjx-container, script, code, pre, style, .jp-OutputArea-output[data-mime-type="text/plain"]').forEach(e => e.remove());
   const t = c.textContent;
   const raw = ['$$', '\\begin', '\\frac'].filter(r => t.includes(r));
-  const hub = window.MathJax && window.MathJax.Hub;
   return {
     raw,
-    rendered: document.querySelectorAll('.MathJax, .MathJax_Display, .MathJax_CHTML, mjx-container').length,
-    pending: !hub || !!(hub.queue && (hub.queue.pending || hub.queue.running)),
-    mathjax: !!hub,
+    rendered: document.querySelectorAll('mjx-container').length,
+    pending: !started,
+    mathjax: started,
     reveal: !!document.querySelector('.reveal.ready'),
     present: (document.querySelector('.reveal .slides section.present section.present') ||
               document.querySelector('.reveal .slides section.present') || {}).id || location.hash,

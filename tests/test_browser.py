@@ -18,16 +18,16 @@ every notebook, with Run All going on while the slides and exports are checked:
   least 16 px, and that the speaker notes are there (on every slide that carries a derivation or
   a figure);
 * opens the deck and the page that ``course.py export`` wrote, from ``file://`` with every other
-  request aborted (and counted: there must be none) and no file:// request failing (a file the
-  exports ask for and lack), and checks that the mathematics is rendered, that the deck advances
-  and that no slide of the deck is cut off either;
+  request aborted (and counted: there must be none), and checks that no file:// request fails (a
+  file the exports ask for and lack), that their scripts throw no error, that the mathematics is
+  rendered (MathJax 3), that the deck advances and that no slide of the deck is cut off either;
 * measures accessibility (issue 17) with axe-core 4 (tests/_axe.py: the WCAG 2.1 A and AA rules)
   on the page, on every (sub)slide of the deck (the present slide, its fragments shown) and once
   on the deck around its slides (controls, progress, slide number), and on the first subslide of
   the slideshow's first RISE_AXE_SLIDES slides (the slide theme's colours in JupyterLab; but for
   RISE_AXE_UPSTREAM, JupyterLab's own): no violation; and on the page: ``<html lang="en">``,
   one H1 first and headings without a skipped level, every formula with its MathML for screen
-  readers (MathJax's AssistiveMML). The exports' index.html is checked the same way.
+  readers (MathJax's assistive MathML). The exports' index.html is checked the same way.
 
 A slide fits when what a reader sees lies within it: the boxes of the text itself (the client
 rects of a Range over every visible text node, not the boxes of the blocks around it, which are
@@ -84,7 +84,7 @@ FIT_TOL_PX = 1.0  # what reaches out of the slide by more than this is cut off
 # ROTLIB_BROWSER_BUDGET_S=2400)
 BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "1200"))
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
-MATHJAX_S = 180.0  # MathJax 2 on an exported page or deck (it waits for a font it lacks)
+MATHJAX_S = 60.0  # MathJax 3 on an exported page or deck (5 s on a quiet machine)
 _START: list[float] = []  # when the first browser check began
 # screenshots of the slideshow: the first slide and every overflowing one; all with
 # ROTLIB_ALL_SCREENSHOTS=1 (each costs about 0.2 s)
@@ -538,9 +538,11 @@ def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
     problems: list[str] = []
     cut: list[str] = []
     missing: list[str] = []
+    errors: list[str] = []  # what the page's own scripts throw (a reader's console)
     ctx, blocked = _offline_context(browser, missing)
     try:
         pg = ctx.new_page()
+        pg.on("pageerror", lambda exc: errors.append(f"{pg.url.split('/')[-1]}: {exc}"))
         pg.goto((out / f"{stem}.html").as_uri())
         state = _wait(pg, js.EXPORT_STATE, _math_settled, MATHJAX_S, f"MathJax in {stem}.html")
         if has_math and not state["rendered"]:
@@ -593,6 +595,8 @@ def check_exports(browser, out: Path, name: str) -> tuple[list[str], list[str]]:
         problems.append(f"the exports asked the network for {blocked[:5]}")
     if missing:
         problems.append(f"the exports asked for files they do not have: {sorted(set(missing))}")
+    if errors:
+        problems.append(f"the exports' scripts threw: {sorted(set(errors))[:5]}")
     return problems, cut
 
 

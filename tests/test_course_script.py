@@ -646,7 +646,10 @@ def test_export_tool_points_nbconvert_at_local_copies_only():
         for url in (exporter.mathjax_url, exporter.require_js_url, exporter.jquery_url):
             assert url.startswith("assets/"), url
     assert slides.reveal_url_prefix == "assets/reveal.js"
-    assert "TeX-AMS-MML_HTMLorMML-full,Safe" in page.mathjax_url
+    assert page.mathjax_url == "assets/mathjax/tex-chtml.js"
+    # MathJax 3 from the copy, in place of the templates' MathJax 2 block, for page and deck
+    for template in export.TEMPLATES.values():
+        assert export.MATHJAX_BLOCK in template and "MathJax.Hub.Config" not in template
     # the network-URL scan catches what would load, not what merely mentions a URL
     assert export.network_urls('<script src="https://cdn.example/x.js"></script>')
     assert export.network_urls("@import url(//fonts.example/css);")

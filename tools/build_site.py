@@ -96,17 +96,8 @@ import hub_link  # noqa: E402
 from editions import BuildError  # noqa: E402
 
 SITE_FILES = TOOLS / "site"  # the style sheet and script (_static/), a template (_templates/)
-MATHJAX = {"mathjax": "3"}  # npm package and version, cached in build/npm-cache/
-# what the site needs of the MathJax tarball (package/es5/...): the TeX-to-HTML component, the
-# TeX extensions it loads on demand, its fonts, and the menu's accessibility tools
-MATHJAX_FILES = (
-    "tex-chtml.js",
-    "input/tex/extensions",
-    "output/chtml/fonts/woff-v2",
-    "ui",
-    "a11y",
-    "sre",
-)
+# MathJax 3, the files the offline exports copy too (one npm tarball in build/npm-cache/)
+MATHJAX, MATHJAX_FILES = export_notebooks.MATHJAX, export_notebooks.MATHJAX_FILES
 BINDER = "https://mybinder.org"
 TITLE = "Rotations and quaternions"
 SLIDES = "slides"  # the decks' folder inside the site

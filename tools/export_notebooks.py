@@ -8,8 +8,9 @@ and ``NN_name.html`` (``--to html``), plus ``index.html`` listing them. Everythi
 is copied next to them into ``assets/`` at export time, so a folder exported beforehand works in a
 classroom without internet (open the files straight from disk):
 
-* MathJax 2.7 from the installed ``jupyter_server_mathjax`` package (config
-  ``TeX-AMS-MML_HTMLorMML-full,Safe``);
+* MathJax 3 (its TeX-to-HTML component ``tex-chtml.js``, the TeX extensions it loads on demand,
+  its fonts, the menu and its accessibility tools) from the npm registry, the copy the course
+  website uses (``MATHJAX``, ``MATHJAX_FILES``) and the MathJax of JupyterLab and its slideshow;
 * reveal.js 4.0.2 (the version nbconvert's template is written for), require.js 2.3 and
   jQuery 3, from the npm registry (``npm pack``, kept in ``build/npm-cache/``, so that only the
   first export needs the registry);
@@ -18,12 +19,15 @@ classroom without internet (open the files straight from disk):
   colours to a contrast of at least 4.5:1 (WCAG 2.1 AA; tests/test_browser.py runs axe-core on
   every page and every slide).
 
-Every formula carries its MathML for screen readers (MathJax 2's AssistiveMML), and no file
-that is not copied is ever requested (see MATHJAX_FONTS).
+Every formula carries its MathML for screen readers (MathJax 3's ``a11y/assistive-mml``), TeX
+is read as nbconvert's own MathJax settings read it (``$``, ``$$``, ``\\(``, ``\\[``, AMS
+environments and numbering), with the ``safe`` extension (no ``\\href`` to a script, no
+``\\style``) as nbconvert's ``Safe`` config had it; no file that is not copied is ever requested.
 
 The exporters are pointed at the copies through nbconvert's own options
 (``SlidesExporter.reveal_url_prefix``, ``HTMLExporter.mathjax_url``, ``require_js_url``,
-``jquery_url``); the templates' mermaid loader (no notebook draws diagrams) is left out. At the
+``jquery_url``); the templates' MathJax block (written for MathJax 2) is the course's
+(``MATHJAX_BLOCK``), and their mermaid loader (no notebook draws diagrams) is left out. At the
 end every written file is searched for a URL that would load something from the network: there
 must be none.
 """
@@ -46,32 +50,52 @@ NOTEBOOKS = ROOT / "notebooks"
 OUT = ROOT / "build" / "export"
 NPM_CACHE = ROOT / "build" / "npm-cache"
 NPM_PACKAGES = {"reveal.js": "4.0.2", "requirejs": "2.3", "jquery": "3"}
-MATHJAX_CONFIG = "TeX-AMS-MML_HTMLorMML-full,Safe"
+MATHJAX = {"mathjax": "3"}  # npm package and major version, cached in build/npm-cache/ too
+# what the exports and the website need of the MathJax tarball (package/es5/...): the TeX-to-HTML
+# component, the TeX extensions it loads on demand, its fonts, and the menu's accessibility tools
+MATHJAX_FILES = (
+    "tex-chtml.js",
+    "input/tex/extensions",
+    "output/chtml/fonts/woff-v2",
+    "ui",
+    "a11y",
+    "sre",
+)
 DECK_SIZE = ("1280", "720")  # reveal.js scales this to the screen
 
-# MathJax 2 as packaged by jupyter_server_mathjax has the STIX-Web fonts (not the TeX ones): the
-# HTML-CSS output is told to use them. Every formula gets its MathML beside it for screen readers
-# (the AssistiveMML extension of the combined config, from the local copy; on by default, said
-# here so that it stays on). The combined config also brings the NativeMML output, unused here,
-# whose style sheet declares the TeX fonts as web fonts (fonts/HTML-CSS/TeX/otf/...) for MathML
-# with a mathvariant: the hidden assistive MathML of \mathbb or \mathcal made the browser fetch
-# MathJax_AMS-Regular.otf, which is not there (and MathJax waited for it). Those @font-face rules
-# are dropped before the style sheet is written, so no missing file is asked for.
-MATHJAX_FONTS = """{% block html_head_js_mathjax %}
-<script type="text/x-mathjax-config">
-MathJax.Hub.Config({
-  "HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web"},
-  AssistiveMML: {disabled: false},
-  menuSettings: {assistiveMML: true}
-});
-MathJax.Hub.Register.StartupHook("NativeMML Jax Config", function () {
-  var styles = MathJax.OutputJax.NativeMML.config.styles;
-  for (var rule in styles) if (/^@font-face/.test(rule)) delete styles[rule];
-});
+# MathJax 3 in place of the templates' MathJax 2 block (nbconvert 7 writes MathJax 2's
+# `MathJax.Hub.Config`): the same delimiters, escapes, environments and AMS numbering as that
+# block, every formula with its MathML for screen readers, and the safe extension in place of
+# MathJax 2's `Safe` config. MathJax 3 typesets a lesson's page in a third of MathJax 2's time,
+# and as JupyterLab and the course website typeset it.
+MATHJAX_BLOCK = r"""{% block html_head_js_mathjax %}
+<script>
+window.MathJax = {
+  tex: {
+    inlineMath: [['$', '$'], ['\\(', '\\)']],
+    displayMath: [['$$', '$$'], ['\\[', '\\]']],
+    processEscapes: true,
+    processEnvironments: true,
+    tags: 'ams',
+  },
+  loader: {load: ['a11y/assistive-mml', 'ui/safe']},
+};
 </script>
-{{ super() }}
+<script defer src="assets/mathjax/tex-chtml.js"></script>
 {% endblock html_head_js_mathjax %}
 """
+
+# the deck's script re-renders a slide's MathJax 2 formulas when it is shown; MathJax 3 has no
+# `MathJax.Hub` (and needs no re-render: its formulas keep their size while hidden), so the call
+# is guarded rather than left to throw on every slide change
+DECK_RERENDER = "if(MathJax.Hub.getAllJax(Reveal.getCurrentSlide())){"
+DECK_SCRIPT = (
+    """{% block footer_js %}{{ super() | replace('"""
+    + DECK_RERENDER
+    + """', 'if(window.MathJax.Hub && MathJax.Hub.getAllJax(Reveal.getCurrentSlide())){') }}
+{% endblock footer_js %}
+"""
+)
 
 # nbconvert's lab templates write no alt attribute (nbconvert then puts in its placeholder "No
 # description has been provided for this image"): the figure's text alternative, which
@@ -92,7 +116,8 @@ TEMPLATES = {
     "rotlib_slides.html.j2": """{%- extends 'index.html.j2' -%}
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
 """
-    + MATHJAX_FONTS
+    + MATHJAX_BLOCK
+    + DECK_SCRIPT
     + ALT_TEXT
     + """
 {% block body_footer %}{{ super() }}
@@ -102,7 +127,7 @@ TEMPLATES = {
     "rotlib_page.html.j2": """{%- extends 'index.html.j2' -%}
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
 """
-    + MATHJAX_FONTS
+    + MATHJAX_BLOCK
     + ALT_TEXT
     + """
 {% block body_footer %}{{ super() }}
@@ -188,23 +213,12 @@ def _extract(tgz: Path, members: dict[str, Path]) -> None:
 
 def copy_assets(out: Path) -> Path:
     """Everything the exported files load, into out/assets/."""
-    import jupyter_server_mathjax
-
     assets = out / "assets"
     if assets.exists():
         shutil.rmtree(assets)
     assets.mkdir(parents=True)
-    mathjax = Path(jupyter_server_mathjax.__file__).parent / "static"
-    for part in (
-        "MathJax.js",
-        f"config/{MATHJAX_CONFIG.split(',')[0]}.js",
-        "extensions/AssistiveMML.js",
-        "fonts/HTML-CSS/STIX-Web/woff",
-    ):
-        if not (mathjax / part).exists():
-            raise ExportError(f"jupyter_server_mathjax has no {part} in {mathjax}")
-    shutil.copytree(mathjax, assets / "mathjax")
-    tgz = npm_tarballs()
+    tgz = npm_tarballs(packages=NPM_PACKAGES | MATHJAX)
+    _extract(tgz["mathjax"], {f"es5/{part}": assets / "mathjax" / part for part in MATHJAX_FILES})
     _extract(
         tgz["reveal.js"],
         {"dist": assets / "reveal.js" / "dist", "plugin": assets / "reveal.js" / "plugin"},
@@ -222,7 +236,7 @@ def exporters():
 
     c = Config()
     for cls in ("HTMLExporter", "SlidesExporter"):
-        c[cls].mathjax_url = f"assets/mathjax/MathJax.js?config={MATHJAX_CONFIG}"
+        c[cls].mathjax_url = "assets/mathjax/tex-chtml.js"  # (the block above loads it)
         c[cls].require_js_url = "assets/require.js"
         c[cls].jquery_url = "assets/jquery.min.js"
         c[cls].exclude_input_prompt = True
