@@ -10,7 +10,8 @@ kernels, and the /proc readings of what they cost.
   nbgitpuller link as its page does) and an API token for the student's own server;
 * :class:`RemoteKernel`: a kernel of a student's server, driven over its websocket as JupyterLab
   drives it; the outputs of a cell as a notebook stores them;
-* :func:`write_report`: benchmarks/hub_results.md.
+* :func:`write_report`: the Markdown report (build/hub_results.md; benchmarks/hub_results.md
+  when refreshed on purpose, see test_hub.py).
 
 The scenario itself, and what it asserts, is in tests/test_hub.py; starting and stopping process
 groups is tests/_procs.py's, comparing outputs as strict nbval does tests/_outputs.py's.
@@ -592,4 +593,5 @@ Kernel CPU: user + system time of the kernel process for the notebook's cells. B
 Notebook wall: with all five running on {cores} cores at once. Each kernel is the first in a
 fresh home, so its CPU time includes building matplotlib's font cache, as on a new hub.
 """
+    path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text, encoding="utf-8")

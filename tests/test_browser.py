@@ -80,9 +80,10 @@ RISE_AXE_UPSTREAM = {
     "role=textbox) has no accessible name; no style sheet can give it one",
 }
 FIT_TOL_PX = 1.0  # what reaches out of the slide by more than this is cut off
-# the whole module; its usual run time is printed by --durations (a loaded machine may need more:
-# ROTLIB_BROWSER_BUDGET_S=2400)
-BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "1200"))
+# the whole module, per process: its usual run time is printed by --durations (about 60 s per
+# notebook on a quiet 2-core machine, five notebooks per worker); a host three times slower (seen
+# on shared CI machines) still fits, a hang does not
+BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "2400"))
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
 MATHJAX_S = 60.0  # MathJax 3 on an exported page or deck (5 s on a quiet machine)
 _START: list[float] = []  # when the first browser check began

@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from _browser import CHROMIUM
 from _editions import build, ed
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -199,7 +200,7 @@ def test_every_exercise_in_the_student_edition_waits_for_an_answer(editions):
 # With Chromium, tests/test_browser.py runs each student notebook in JupyterLab and compares its
 # outputs with the stored ones as strict nbval does (tests/_outputs.py); without it, this does.
 @pytest.mark.skipif(
-    Path("/usr/bin/chromium").exists(),
+    CHROMIUM.exists(),
     reason="tests/test_browser.py runs the student edition in JupyterLab and compares its outputs "
     "as strict nbval does",
 )

@@ -26,7 +26,10 @@ and pushes main and the branch ``student`` to it. The test, as a class would use
    pushes the branch, the student follows the link again: the update arrived, the student's
    edit is still there (nbgitpuller commits the student's changes and merges the instructor's
    with ``-Xours``), and the new solution and note did not;
-6. the numbers go to benchmarks/hub_results.md (a report; nothing is asserted about time).
+6. the numbers go to build/hub_results.md (a report; nothing is asserted about time). The
+   figures recorded in the repository, benchmarks/hub_results.md, are refreshed on purpose:
+   ``ROTLIB_HUB_REPORT=benchmarks/hub_results.md python3 course.py test tests/test_hub.py``
+   (a test run leaves the tracked files as they were).
 
 The machinery (the hub, a student's browser session, a kernel over its websocket, the /proc
 readings) is tests/_hub.py; the output comparison tests/_outputs.py (tests/test_outputs.py).
@@ -40,6 +43,7 @@ single-user servers, their kernels). Every wait has a timeout, and the whole tes
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import signal
 import time
@@ -64,7 +68,8 @@ from _hub import (
 from _outputs import run_notebook, source
 
 ROOT = Path(__file__).resolve().parent.parent
-RESULTS = ROOT / "benchmarks" / "hub_results.md"
+# where the report goes (relative to the repository); build/ is git-ignored
+RESULTS = ROOT / os.environ.get("ROTLIB_HUB_REPORT", "build/hub_results.md")
 
 STUDENTS = [f"student{n}" for n in range(1, 6)]
 COURSE = "rotations-course"  # the remote's name, so the folder each student gets
