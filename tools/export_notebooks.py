@@ -66,7 +66,7 @@ DECK_SIZE = ("1280", "720")  # reveal.js scales this to the screen
 # MathJax 3 in place of the templates' MathJax 2 block (nbconvert 7 writes MathJax 2's
 # `MathJax.Hub.Config`): the same delimiters, escapes, environments and AMS numbering as that
 # block, every formula with its MathML for screen readers, and the safe extension in place of
-# MathJax 2's `Safe` config. MathJax 3 typesets a lesson's page in a third of MathJax 2's time,
+# MathJax 2's `Safe` config. MathJax 3 typesets a lesson's page in under half of MathJax 2's time,
 # and as JupyterLab and the course website typeset it.
 MATHJAX_BLOCK = r"""{% block html_head_js_mathjax %}
 <script>

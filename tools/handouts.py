@@ -39,7 +39,7 @@ OUT = ROOT / "build" / "export"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--hide-scrollbars"]
 DECK_PX = tuple(map(int, export_notebooks.DECK_SIZE))  # one slide per page of this size
-TYPESET_S = 180.0  # MathJax 2 on a long page on a loaded machine
+TYPESET_S = 180.0  # MathJax 3 on a long page on a loaded machine (5 s on a quiet one)
 # reveal.js's print layout (reveal 4 reads its options from the query string too): every
 # fragment shown on its slide's page, one page per slide (reveal would give a slide whose box,
 # margins included, is a few px taller than 720 a second page; CUT checks that no content is
@@ -47,13 +47,15 @@ TYPESET_S = 180.0  # MathJax 2 on a long page on a loaded machine
 DECK_QUERY = "?print-pdf&pdfSeparateFragments=false&pdfMaxPagesPerSlide=1&margin=0"
 NOTES_QUERY = DECK_QUERY + "&showNotes=separate-page"
 
-# true once MathJax has nothing left to typeset and every image has loaded
+# true once MathJax has typeset the page (MathJax 3's startup promise, which the first call
+# follows) and every image has loaded
 READY = """() => {
-  const hub = window.MathJax && window.MathJax.Hub;
-  const busy = !hub || (hub.queue && (hub.queue.pending || hub.queue.running));
+  const startup = window.MathJax && window.MathJax.startup;
+  if (startup && startup.promise && !window.__rotlibTypeset)
+    startup.promise.then(() => { window.__rotlibTypeset = true; });
   const images = [...document.images].every(i => i.complete);
   const deck = !document.querySelector('.reveal') || !!document.querySelector('.pdf-page');
-  return !busy && images && deck;
+  return !!window.__rotlibTypeset && images && deck;
 }"""
 
 
@@ -64,7 +66,7 @@ CUT = """() => [...document.querySelectorAll('.pdf-page')].map((page, i) => {
   let bottom = 0;
   for (const e of page.querySelectorAll('section *')) {
     if (e.closest('aside.notes, .speaker-notes, .slide-number')) continue;
-    if (e.closest('.MJX_Assistive_MathML, .visually-hidden')) continue;  // for screen readers
+    if (e.closest('mjx-assistive-mml, .visually-hidden')) continue;  // for screen readers
     const leaf = !e.children.length || ['IMG', 'CANVAS', 'svg'].includes(e.tagName);
     const r = e.getBoundingClientRect();
     if (leaf && r.height > 0 && getComputedStyle(e).visibility !== 'hidden')
