@@ -68,13 +68,19 @@ async ([context, tags, shown, disabled]) => {
 """
 
 
-def run(page, context=None, tags: list[str] = TAGS, disabled: tuple[str, ...] = ()) -> list[dict]:
+def run(
+    page,
+    context=None,
+    tags: list[str] = TAGS,
+    disabled: tuple[str, ...] = (),
+    shown: int = SHOWN,
+) -> list[dict]:
     """axe's violations of the WCAG 2.1 A/AA rules on ``page`` (or on ``context`` in it: a CSS
-    selector or ``{"include": [...], "exclude": [...]}``), but for the rules ``disabled``; []
-    when there are none."""
+    selector or ``{"include": [...], "exclude": [...]}``), but for the rules ``disabled``, with
+    the first ``shown`` elements of each; [] when there are none."""
     if not page.evaluate("() => !!window.axe"):
         page.add_script_tag(content=source())
-    return page.evaluate(RUN, [context, tags, SHOWN, list(disabled)])
+    return page.evaluate(RUN, [context, tags, shown, list(disabled)])
 
 
 def describe(violations: list[dict], where: str = "") -> list[str]:

@@ -412,6 +412,56 @@ async ([h, v]) => {
 """
 )
 
+# The exported deck with every (sub)slide shown at once, one below the other, each laid out as
+# when it is the present slide (its 1280 px width, its fragments shown, nothing faded, hidden
+# or aria-hidden), for one axe run over them all (axe's set-up walks the whole document on
+# every run: once instead of once per slide). Speaker notes stay hidden, as in the deck. Returns
+# the number of sections shown. The deck stays so: measure it last.
+DECK_UNROLL = (
+    r"""
+async () => {
+  const [Reveal, settled] = """
+    + DECK
+    + r""";
+  Reveal.slide(0, 0);
+  await settled();
+  const style = document.createElement('style');
+  style.textContent = `
+    html, body, .reveal, .reveal .slides { height: auto !important; overflow: visible !important; }
+    .reveal .slides { position: relative !important; inset: auto !important; margin: 0 !important;
+      transform: none !important; zoom: 1 !important; }
+    .reveal .slides section { display: block !important; position: relative !important;
+      inset: auto !important; transform: none !important; opacity: 1 !important;
+      visibility: visible !important; pointer-events: auto !important; transition: none !important; }
+    .reveal .slides section .fragment { opacity: 1 !important; visibility: visible !important;
+      transform: none !important; transition: none !important; }`;
+  document.head.appendChild(style);
+  const sections = Array.from(document.querySelectorAll('.reveal .slides section'));
+  for (const s of sections) {
+    s.removeAttribute('hidden');
+    s.removeAttribute('aria-hidden');
+    s.classList.remove('past', 'future');
+    s.classList.add('present');
+  }
+  document.querySelectorAll('.reveal .slides .fragment').forEach(f => f.classList.add('visible'));
+  return sections.length;
+}
+"""
+)
+
+# The slide ("h/v") of each element named by an axe target in an exported deck, or "?".
+DECK_WHERE = r"""
+targets => targets.map(t => {
+  const e = document.querySelector(t);
+  const sec = e && e.closest('.reveal .slides section:not(.stack)');
+  if (!sec) return '?';
+  const top = sec.parentElement.closest('.reveal .slides > section') || sec;
+  const h = Array.from(document.querySelectorAll('.reveal .slides > section')).indexOf(top);
+  const v = top === sec ? 0 : Array.from(top.querySelectorAll(':scope > section')).indexOf(sec);
+  return `${h}/${v}`;
+})
+"""
+
 # The present slide of a deck or slideshow (the innermost present section, not the stack).
 PRESENT = ".reveal .slides section.present:not(.stack)"
 DECK_SHOW = DECK_SHOW.replace("PRESENT_SELECTOR", repr(PRESENT))

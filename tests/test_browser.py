@@ -22,12 +22,13 @@ every notebook, with Run All going on while the slides and exports are checked:
   file the exports ask for and lack), that their scripts throw no error, that the mathematics is
   rendered (MathJax 3), that the deck advances and that no slide of the deck is cut off either;
 * measures accessibility (issue 17) with axe-core 4 (tests/_axe.py: the WCAG 2.1 A and AA rules)
-  on the page, on every (sub)slide of the deck (the present slide, its fragments shown) and once
-  on the deck around its slides (controls, progress, slide number), and on the first subslide of
-  the slideshow's first RISE_AXE_SLIDES slides (the slide theme's colours in JupyterLab; but for
-  RISE_AXE_UPSTREAM, JupyterLab's own): no violation; and on the page: ``<html lang="en">``,
-  one H1 first and headings without a skipped level, every formula with its MathML for screen
-  readers (MathJax's assistive MathML). The exports' index.html is checked the same way.
+  on the page, on every (sub)slide of the deck (all at once, each laid out as when it is shown,
+  its fragments shown) and once on the deck around its slides (controls, progress, slide
+  number), and on the first subslide of the slideshow's first RISE_AXE_SLIDES slides (the slide
+  theme's colours in JupyterLab; but for RISE_AXE_UPSTREAM, JupyterLab's own): no violation;
+  and on the page: ``<html lang="en">``, one H1 first and headings without a skipped level,
+  every formula with its MathML for screen readers (MathJax's assistive MathML). The exports'
+  index.html is checked the same way.
 
 A slide fits when what a reader sees lies within it: the boxes of the text itself (the client
 rects of a Range over every visible text node, not the boxes of the blocks around it, which are
@@ -85,7 +86,8 @@ FIT_TOL_PX = 1.0  # what reaches out of the slide by more than this is cut off
 # on shared CI machines) still fits, a hang does not
 BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "2400"))
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
-MATHJAX_S = 60.0  # MathJax 3 on an exported page or deck (5 s on a quiet machine)
+MATHJAX_S = 180.0  # MathJax 3 and reveal.js on an exported page or deck (5 s on a quiet machine;
+# 60 s was too short on a host three times slower)
 _START: list[float] = []  # when the first browser check began
 # screenshots of the slideshow: the first slide and every overflowing one; all with
 # ROTLIB_ALL_SCREENSHOTS=1 (each costs about 0.2 s)
@@ -496,25 +498,30 @@ AXE_SLIDES_SHOWN = 4  # slides named per rule in a failure message
 
 
 def axe_deck(pg, stem: str) -> tuple[list[str], int]:
-    """axe (WCAG 2.1 A/AA) on every (sub)slide of an exported deck, the present slide with its
-    fragments shown, and once on the document around the slides (controls, progress): one line
-    per rule broken, with the slides where and the first elements; and the number of slides."""
+    """axe (WCAG 2.1 A/AA) on an exported deck: once on the document around the slides
+    (controls, progress) on its first slide, and once on all its (sub)slides at once, each laid
+    out as when it is shown, with its fragments (js.DECK_UNROLL): one line per rule broken,
+    with the slides where and the first elements; and the number of slides. Leaves the deck
+    unrolled."""
     found: dict[str, list[tuple[str, dict]]] = {}
     counts = pg.evaluate(js.DECK_SLIDES)
-    for h, n in enumerate(counts):
-        for v in range(n):
-            if not pg.evaluate(js.DECK_SHOW, [h, v]):
-                found.setdefault("(navigation)", []).append((f"{h}/{v}", {}))
-                continue
-            for violation in _axe.run(pg, js.PRESENT):
-                found.setdefault(violation["id"], []).append((f"slide {h}/{v}", violation))
     # (ids repeated across slides are the page's: axe sees the whole notebook there)
-    pg.evaluate(js.DECK_SHOW, [0, 0])
+    if not pg.evaluate(js.DECK_SHOW, [0, 0]):
+        found.setdefault("(navigation)", []).append(("0/0", {}))
     for violation in _axe.run(pg, {"exclude": [".reveal .slides"]}):
         found.setdefault(violation["id"], []).append(("around the slides", violation))
     pg.evaluate(js.DECK_RESTORE)
     if pg.evaluate(js.DECK_SLIDES) != counts:
         found.setdefault("(navigation)", []).append(("the slides were not all put back", {}))
+    shown = pg.evaluate(js.DECK_UNROLL)
+    if shown < sum(counts):
+        found.setdefault("(navigation)", []).append((f"{shown} of {sum(counts)} shown", {}))
+    for violation in _axe.run(pg, ".reveal .slides", shown=10_000):
+        slides = pg.evaluate(js.DECK_WHERE, [n["target"] for n in violation["nodes"]])
+        for where in dict.fromkeys(slides):  # each slide once, in the deck's order
+            on = [n for n, w in zip(violation["nodes"], slides, strict=True) if w == where]
+            hit = violation | {"count": len(on), "nodes": on[: _axe.SHOWN]}
+            found.setdefault(violation["id"], []).append((f"slide {where}", hit))
     lines = []
     for rule, hits in found.items():
         if rule == "(navigation)":
