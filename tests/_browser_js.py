@@ -352,7 +352,7 @@ async () => {
 )
 
 # An exported page or deck (nbconvert, MathJax 3): raw TeX left outside MathJax's own elements,
-# once MathJax's first typeset is done (`mathjax`: MathJax has started; `pending`: it has not).
+# once MathJax's first typeset is done (`mathjax`: false while MathJax has not started).
 EXPORT_STATE = r"""
 async () => {
   const startup = window.MathJax && window.MathJax.startup;
@@ -365,7 +365,6 @@ async () => {
   return {
     raw,
     rendered: document.querySelectorAll('mjx-container').length,
-    pending: !started,
     mathjax: started,
     reveal: !!document.querySelector('.reveal.ready'),
     present: (document.querySelector('.reveal .slides section.present section.present') ||
@@ -381,11 +380,11 @@ DECK_SLIDES = r"""
   .map(h => Math.max(1, h.querySelectorAll(':scope > section').length))
 """
 
-# The exported deck on slide [h, v], its formulas re-rendered and its fragments shown, for axe
-# (on PRESENT): the other slides are taken out of the document meanwhile (hidden, they change
-# nothing axe measures on this one, but axe walks the whole document on every run: 16000
-# elements of MathJax in a deck) until DECK_RESTORE, or the next DECK_SHOW, puts them back.
-# Returns whether the slide asked for is the present one.
+# The exported deck on slide [h, v], typeset and with its fragments shown, for axe (on PRESENT,
+# or around the slides): the other slides are taken out of the document meanwhile (hidden, they
+# change nothing axe measures on this one, but axe walks the whole document on every run) until
+# DECK_RESTORE, or the next DECK_SHOW, puts them back. Returns whether the slide asked for is the
+# present one.
 DECK_RESTORE = r"""
 () => { (window.__rotlibAway || []).forEach(([s, mark]) => mark.replaceWith(s)); window.__rotlibAway = []; }
 """

@@ -86,8 +86,9 @@ FIT_TOL_PX = 1.0  # what reaches out of the slide by more than this is cut off
 # on shared CI machines) still fits, a hang does not
 BUDGET_S = float(os.environ.get("ROTLIB_BROWSER_BUDGET_S", "2400"))
 RUN_ALL_S = 90.0  # one notebook's Run All, rendering included
-MATHJAX_S = 180.0  # MathJax 3 and reveal.js on an exported page or deck (5 s on a quiet machine;
-# 60 s was too short on a host three times slower)
+# MathJax 3 and reveal.js on an exported page or deck: 5 s on a quiet machine; reveal starts
+# after MathJax's first typeset, and 60 s was too short on a host three times slower
+MATHJAX_S = 180.0
 _START: list[float] = []  # when the first browser check began
 # screenshots of the slideshow: the first slide and every overflowing one; all with
 # ROTLIB_ALL_SCREENSHOTS=1 (each costs about 0.2 s)
@@ -470,7 +471,7 @@ def check_animations_slideshow(page) -> list[str]:
 
 
 def _math_settled(s) -> bool:
-    return s["mathjax"] and not s["pending"] and not s["raw"]
+    return s["mathjax"] and not s["raw"]
 
 
 def structure_problems(where: str, a11y: dict) -> list[str]:

@@ -96,8 +96,6 @@ import hub_link  # noqa: E402
 from editions import BuildError  # noqa: E402
 
 SITE_FILES = TOOLS / "site"  # the style sheet and script (_static/), a template (_templates/)
-# MathJax 3, the files the offline exports copy too (one npm tarball in build/npm-cache/)
-MATHJAX, MATHJAX_FILES = export_notebooks.MATHJAX, export_notebooks.MATHJAX_FILES
 BINDER = "https://mybinder.org"
 TITLE = "Rotations and quaternions"
 SLIDES = "slides"  # the decks' folder inside the site
@@ -461,10 +459,7 @@ def sphinx_config(static: Path) -> dict:
 def stage_mathjax(static: Path) -> None:
     """MathJax 3 into ``static/mathjax/``, from its npm tarball (cached in build/npm-cache/)."""
     try:
-        tgz = export_notebooks.npm_tarballs(packages=MATHJAX)["mathjax"]
-        export_notebooks._extract(
-            tgz, {f"es5/{part}": static / "mathjax" / part for part in MATHJAX_FILES}
-        )
+        export_notebooks.copy_mathjax(static / "mathjax")  # the exports' copy too
     except export_notebooks.ExportError as exc:
         raise BuildError(f"MathJax for the site: {exc}") from None
 

@@ -211,14 +211,21 @@ def _extract(tgz: Path, members: dict[str, Path]) -> None:
                     shutil.copyfileobj(src, out)
 
 
+def copy_mathjax(target: Path) -> None:
+    """MathJax 3's ``MATHJAX_FILES`` into ``target`` (the exports' and the website's copy), from
+    its npm tarball (cached in build/npm-cache/)."""
+    tgz = npm_tarballs(packages=MATHJAX)["mathjax"]
+    _extract(tgz, {f"es5/{part}": target / part for part in MATHJAX_FILES})
+
+
 def copy_assets(out: Path) -> Path:
     """Everything the exported files load, into out/assets/."""
     assets = out / "assets"
     if assets.exists():
         shutil.rmtree(assets)
     assets.mkdir(parents=True)
-    tgz = npm_tarballs(packages=NPM_PACKAGES | MATHJAX)
-    _extract(tgz["mathjax"], {f"es5/{part}": assets / "mathjax" / part for part in MATHJAX_FILES})
+    copy_mathjax(assets / "mathjax")
+    tgz = npm_tarballs()
     _extract(
         tgz["reveal.js"],
         {"dist": assets / "reveal.js" / "dist", "plugin": assets / "reveal.js" / "plugin"},
