@@ -50,6 +50,7 @@ HTTP_S = 60  # any one request
 PULL_S = 120  # one nbgitpuller run
 CELL_S = 120  # one notebook cell
 KERNEL_START_S = 90
+RECONNECTS = 2  # a kernel websocket dropped while its kernel starts
 STOP_S = 30  # a process asked to stop, before it is killed
 
 
@@ -412,22 +413,38 @@ class RemoteKernel:
         )
         self.session_id, self.kernel_id = model["id"], model["kernel"]["id"]
         self.client_session = uuid.uuid4().hex
-        ws_url = student.server.replace("http://", "ws://", 1)
-        self.ws = websocket.create_connection(
-            f"{ws_url}api/kernels/{self.kernel_id}/channels?session_id={self.client_session}",
-            header=[f"Authorization: token {student.token}"],
-            timeout=KERNEL_START_S,
-        )
+        self.reconnects = 0
+        self.ws = self._connect()
         deadline = time.monotonic() + KERNEL_START_S
         while True:  # ready once it answers kernel_info (it may still be starting)
-            msg_id = self._send("kernel_info_request", {})
             try:
+                msg_id = self._send("kernel_info_request", {})
                 self._wait_reply(msg_id, timeout=5)
                 break
             except TimeoutError:
                 if time.monotonic() > deadline:
                     raise
+            except (websocket.WebSocketConnectionClosedException, ConnectionError):
+                # the server dropped the socket while the kernel was starting (seen once in
+                # CI, with every student's kernel starting at once): JupyterLab reconnects
+                # with the same client session, and so does this, once or twice at most
+                self.reconnects += 1
+                assert self.reconnects <= RECONNECTS and time.monotonic() < deadline, (
+                    f"{student.name}'s kernel websocket closed {self.reconnects} times while "
+                    f"the kernel started\n{student.hub.log_tail()}"
+                )
+                self.ws.close()
+                time.sleep(1)
+                self.ws = self._connect()
         self.ws.settimeout(CELL_S)
+
+    def _connect(self) -> websocket.WebSocket:
+        ws_url = self.student.server.replace("http://", "ws://", 1)
+        return websocket.create_connection(
+            f"{ws_url}api/kernels/{self.kernel_id}/channels?session_id={self.client_session}",
+            header=[f"Authorization: token {self.student.token}"],
+            timeout=KERNEL_START_S,
+        )
 
     def pid(self) -> int:
         """The kernel's process: the one started with this kernel's connection file."""
@@ -582,6 +599,8 @@ single-user server (JupyterLab, nbgitpuller) and kernel. Machine: {cores} cores,
 - Disk per student: {min(disk.values()):.0f}-{max(disk.values()):.0f} MB in their home (the
   shallow clone of the course, caches, their work).
 - The whole hub test: {m["total_s"]:.0f} s (without starting and stopping the hub).
+- Kernel websockets the server dropped while the kernel started, and the test reopened (as
+  JupyterLab does): {sum(r.get("reconnects", 0) for r in runs)}.
 
 {header}
 {chr(10).join(rows)}

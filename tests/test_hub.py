@@ -145,6 +145,7 @@ def heaviest_notebook(student: Student) -> dict:
             "kernel": proc_status(kpid),
             "server": proc_status(student.hub.server_pid(student.name)),
             "rotlib": "".join(o.get("text", "") for o in where).strip(),
+            "reconnects": kernel.reconnects,
         }
     finally:
         kernel.close()
