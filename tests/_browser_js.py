@@ -50,7 +50,7 @@ NOTEBOOK_PROBLEMS = r"""
   const problems = [];
   const text = el => {
     const c = el.cloneNode(true);
-    c.querySelectorAll('mjx-container, .MathJax, script, code, pre, style').forEach(e => e.remove());
+    c.querySelectorAll('mjx-container, script, code, pre, style').forEach(e => e.remove());
     return c.textContent;
   };
   let solutions = 0, latex = 0, mathRendered = 0;
@@ -67,12 +67,12 @@ NOTEBOOK_PROBLEMS = r"""
           if (t.includes(raw)) problems.push(`cell ${i}: raw ${raw} in rendered markdown: ${t.trim().slice(0, 120)}`);
         }
         if (/\$[^$\s][^$]*\$/.test(t)) problems.push(`cell ${i}: raw $...$ in rendered markdown: ${t.trim().slice(0, 120)}`);
-        mathRendered += r.querySelectorAll('mjx-container, .MathJax').length;
+        mathRendered += r.querySelectorAll('mjx-container').length;
       });
     }
     node.querySelectorAll('.jp-OutputArea-output[data-mime-type="text/latex"]').forEach(o => {
       latex += 1;
-      if (!o.querySelector('mjx-container, .MathJax')) problems.push(`cell ${i}: LaTeX output not rendered: ${o.textContent.trim().slice(0, 120)}`);
+      if (!o.querySelector('mjx-container')) problems.push(`cell ${i}: LaTeX output not rendered: ${o.textContent.trim().slice(0, 120)}`);
     });
     // a worked solution: its source is hidden, or it says what it is ("# Worked solution: ...")
     const hidden = md.jupyter && md.jupyter.source_hidden;
@@ -120,11 +120,11 @@ SLIDESHOW_SETTLED = r"""
   const raw = /\$|\\begin|\\frac/;
   for (const r of document.querySelectorAll('.reveal .jp-RenderedMarkdown')) {
     const c = r.cloneNode(true);
-    c.querySelectorAll('mjx-container, .MathJax, script, code, pre, style').forEach(e => e.remove());
+    c.querySelectorAll('mjx-container, script, code, pre, style').forEach(e => e.remove());
     if (raw.test(c.textContent)) return false;
   }
   for (const o of document.querySelectorAll('.reveal .jp-OutputArea-output[data-mime-type="text/latex"]')) {
-    if (!o.querySelector('mjx-container, .MathJax')) return false;
+    if (!o.querySelector('mjx-container')) return false;
   }
   for (const img of document.querySelectorAll('.reveal img')) {
     if (!img.complete) return false;
@@ -135,8 +135,8 @@ SLIDESHOW_SETTLED = r"""
 
 # What a reader sees of one slide, and where it lies: the boxes of the text itself (the client
 # rects of a Range over every visible text node, word by word where a node reaches out), of
-# images, canvases and SVG, and of typeset mathematics (the drawn math inside mjx-container or
-# MathJax 2's span, not the full-width display block around it), each cut to what its overflow
+# images, canvases and SVG, and of typeset mathematics (the drawn math inside mjx-container,
+# not the full-width display block around it), each cut to what its overflow
 # boxes (scrolled outputs, editors, overflow: hidden) let show, compared with `frame` (the slide
 # in the viewport). Text the slideshow hides (display: none, visibility: hidden, speaker notes)
 # and text for screen readers only (visually hidden: clipped to nothing, or a 1 px box hiding its
@@ -145,7 +145,7 @@ SLIDESHOW_SETTLED = r"""
 # Returns the worst overflow in px on each side and the worst few items (px, side, the text).
 FIT = r"""
 (sec, frame) => {
-  const MATH = 'mjx-container, .MathJax, .MathJax_Display, .MathJax_SVG, .MathJax_SVG_Display, .MathJax_CHTML, .MathJax_Preview, .MJX_Assistive_MathML, mjx-assistive-mml, script';
+  const MATH = 'mjx-container, mjx-assistive-mml, script';
   const clips = new Map();
   // the part of the frame in which el's content can be seen: the frame cut by el and its
   // ancestors' padding boxes wherever overflow is not visible (per axis)
@@ -229,13 +229,10 @@ FIT = r"""
     const before = n.data.slice(0, from).trim() ? '…' : '';
     note(px, side, before + n.data.slice(from));
   }
-  // a formula's TeX (MathJax 2: the script beside it; MathJax 3: its math item), else the text
-  // before it in its cell
-  const items3 = ((window.MathJax || {}).startup || {}).document;
+  // a formula's TeX (its MathJax 3 math item), else the text before it in its cell
+  const mathItems = ((window.MathJax || {}).startup || {}).document;
   const texOf = m => {
-    const after = (m.parentElement.closest('.MathJax_Display') || m).nextElementSibling;
-    if (after && after.matches('script[type^="math/tex"]')) return after.textContent;
-    if (items3 && items3.math) for (const it of items3.math) if (it.typesetRoot === m) return it.math;
+    if (mathItems && mathItems.math) for (const it of mathItems.math) if (it.typesetRoot === m) return it.math;
     const cell = m.closest('.jp-Cell') || sec, r = document.createRange();
     r.setStart(cell, 0); r.setEndBefore(m);
     return 'after "' + r.toString().replace(/\s+/g, ' ').trim().slice(-40) + '"';
@@ -246,9 +243,9 @@ FIT = r"""
     if (el.closest(MATH) || (el.tagName.toLowerCase() === 'svg' && el.parentElement.closest('svg'))) continue;
     boxes.push([el, el.getAttribute('alt') || `<${el.tagName.toLowerCase()}>`]);
   }
-  for (const m of sec.querySelectorAll('mjx-container, .MathJax, .MathJax_SVG, .MathJax_CHTML')) {
-    if (m.parentElement.closest('mjx-container, .MathJax, .MathJax_SVG, .MathJax_CHTML')) continue;
-    const drawn = m.querySelector(':scope > mjx-math, :scope > svg, span.math, :scope > nobr') || m;
+  for (const m of sec.querySelectorAll('mjx-container')) {
+    if (m.parentElement.closest('mjx-container')) continue;
+    const drawn = m.querySelector(':scope > mjx-math, :scope > svg') || m;
     boxes.push([drawn, 'math: ' + texOf(m)]);
   }
   for (const [el, label] of boxes) {
@@ -466,15 +463,15 @@ PRESENT = ".reveal .slides section.present:not(.stack)"
 DECK_SHOW = DECK_SHOW.replace("PRESENT_SELECTOR", repr(PRESENT))
 
 # A page's structure for a screen reader: its language, its headings in order (level, text), and
-# the typeset formulas (MathJax 2's span.MathJax, MathJax 3's mjx-container) that carry no
-# MathML for assistive technology (MathJax 2's AssistiveMML, MathJax 3's assistive-mml).
+# the typeset formulas (MathJax 3's mjx-container) that carry no MathML for assistive
+# technology (its assistive-mml).
 PAGE_A11Y = r"""
 () => {
   const headings = Array.from(document.querySelectorAll('h1, h2, h3, h4, h5, h6'))
-    .filter(h => !h.closest('aside.notes, .MathJax, mjx-container'))
+    .filter(h => !h.closest('aside.notes, mjx-container'))
     .map(h => [Number(h.tagName[1]), h.textContent.replace(/\s+/g, ' ').replace(/[#¶]$/, '').trim().slice(0, 60)]);
-  const math = Array.from(document.querySelectorAll('span.MathJax, mjx-container'));
-  const silent = math.filter(m => !m.querySelector('.MJX_Assistive_MathML math, mjx-assistive-mml math'));
+  const math = Array.from(document.querySelectorAll('mjx-container'));
+  const silent = math.filter(m => !m.querySelector('mjx-assistive-mml math'));
   return {
     lang: document.documentElement.getAttribute('lang'),
     headings,
