@@ -280,7 +280,9 @@ MEASURE_SLIDE = (
     location.hash = location.hash === `#/${h}/${v}` ? `#/${h}/${v}/0` : `#/${h}/${v}`;
     return null;
   }
-  sec.querySelectorAll('.fragment').forEach(f => f.classList.add('visible'));
+  // every fragment shown at once: reveal.js fades a fragment in (opacity, 0.2 s), and axe, run
+  // right after this, would see its colours part-way (a flaky contrast failure in CI)
+  sec.querySelectorAll('.fragment').forEach(f => { f.style.transition = 'none'; f.classList.add('visible'); });
   const vh = window.innerHeight, vw = window.innerWidth;
   const cells = Array.from(sec.querySelectorAll('.jp-Cell'))
     .filter(c => !c.closest('aside.notes') && !c.classList.contains('reveal-skip'));
