@@ -145,7 +145,7 @@ SLIDESHOW_SETTLED = r"""
 # Returns the worst overflow in px on each side and the worst few items (px, side, the text).
 FIT = r"""
 (sec, frame) => {
-  const MATH = 'mjx-container, mjx-assistive-mml, script';
+  const MATH = 'mjx-container, script';  // its assistive MathML lies inside mjx-container
   const clips = new Map();
   // the part of the frame in which el's content can be seen: the frame cut by el and its
   // ancestors' padding boxes wherever overflow is not visible (per axis)
@@ -280,8 +280,9 @@ MEASURE_SLIDE = (
     location.hash = location.hash === `#/${h}/${v}` ? `#/${h}/${v}/0` : `#/${h}/${v}`;
     return null;
   }
-  // every fragment shown at once: reveal.js fades a fragment in (opacity, 0.2 s), and axe, run
-  // right after this, would see its colours part-way (a flaky contrast failure in CI)
+  // every fragment shown at once: reveal.js fades a fragment in (0.2 s), and at the fade's start
+  // a fragment is still visibility: hidden (the fit below would leave it out) and later part
+  // transparent (axe, run right after, would read its colours part-way)
   sec.querySelectorAll('.fragment').forEach(f => { f.style.transition = 'none'; f.classList.add('visible'); });
   const vh = window.innerHeight, vw = window.innerWidth;
   const cells = Array.from(sec.querySelectorAll('.jp-Cell'))
